@@ -1,0 +1,491 @@
+"""The scenario file, block by block (DESIGN.md §4). Units: m, s, kg, N.
+
+Every block is a frozen pydantic model that rejects unknown keys; defaults are written
+out in each result's resolved `scenario.yaml`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import Field, field_validator, model_validator
+
+from swarm_pymunk.schema.common import (
+    Box,
+    FiniteFloat,
+    Model,
+    NonNegativeFloat,
+    NonNegativeInt,
+    PositiveFloat,
+    PositiveInt,
+    Probability,
+    Vec2,
+    check_box,
+)
+from swarm_pymunk.schema.shapes import ShapeSpec
+
+# ---------------------------------------------------------------- physics
+
+
+class Physics(Model):
+    """The physics engine and the floor."""
+
+    dt: PositiveFloat = Field(0.01, description="Fixed physics step, s.")
+    iterations: PositiveInt = Field(10, description="Chipmunk solver iterations per step.")
+    collisions: bool = Field(
+        True,
+        description="Robot-robot contact. false gives the paper's ideal point robots "
+        "(obstacles and walls still collide).",
+    )
+    ground_drag: NonNegativeFloat = Field(
+        0.0, description="Linear floor drag γ, 1/s: dv/dt = -γ v (exact exponential per step)."
+    )
+    ground_friction: NonNegativeFloat = Field(
+        0.0, description="Coulomb floor friction coefficient μ (force μ m g against motion)."
+    )
+    gravity: PositiveFloat = Field(9.81, description="g for Coulomb floor friction, m/s².")
+    max_speed: PositiveFloat = Field(
+        1000.0, description="A robot faster than this (m/s) ends the run as failed (blow-up)."
+    )
+
+
+# ---------------------------------------------------------------- control
+
+
+class Repulsion(Model):
+    """Collision avoidance, eq. 4: g = gain · r^-k1 on the sensed graph within δ."""
+
+    kind: Literal["repulsion"]
+    range: PositiveFloat = Field(2.0, description="δ, m: neighbours closer than this repel.")
+    exponent: Annotated[int, Field(ge=2, strict=True)] = Field(
+        4, description="k1, a positive even integer."
+    )
+    cutoff: Literal["hard", "smooth"] = Field(
+        "hard",
+        description="hard: the paper's cutoff at δ (E jumps when an edge appears); smooth: "
+        "value and slope shifted to zero at δ, so E is continuous.",
+    )
+    gain: PositiveFloat = Field(1.0, description="Multiplier of g (paper: 1).")
+    floor: PositiveFloat | None = Field(
+        None,
+        description="Distances below this are clipped (counted as clip events), m; "
+        "default δ/20.",
+    )
+
+    @field_validator("exponent")
+    @classmethod
+    def _even(cls, k: int) -> int:
+        if k % 2:
+            raise ValueError(f"expected a positive even integer, got {k}")
+        return k
+
+    @property
+    def r_floor(self) -> float:
+        """The clipping floor on r, m."""
+        return self.floor if self.floor is not None else self.range / 20.0
+
+
+Graph = Literal["path", "ring", "tree"]
+
+
+class EdgeList(Model):
+    """An explicit proximity graph."""
+
+    edges: list[tuple[NonNegativeInt, NonNegativeInt]] = Field(
+        description="Undirected edges [i, j] between robot indices (start order)."
+    )
+
+
+class Proximity(Model):
+    """Proximity maintenance, eq. 5: g = gain · (ε − r)^-k2 on a static graph G_d."""
+
+    kind: Literal["proximity"]
+    range: PositiveFloat = Field(10.0, description="ε, m: the barrier edges must stay below.")
+    band: PositiveFloat | None = Field(
+        None, description="ε', m: the force acts for ε − ε' <= r < ε; default ε/2."
+    )
+    exponent: Annotated[int, Field(ge=2, strict=True)] = Field(
+        4, description="k2, a positive even integer."
+    )
+    graph: Graph | EdgeList = Field(
+        "path",
+        description="G_d: path (i to i+1 in start order), ring (path plus N-1 to 0), tree "
+        "(a spanning tree of the initial proximity graph r < ε), or {edges: [[i, j], ...]}.",
+    )
+    cutoff: Literal["hard", "smooth"] = Field(
+        "hard",
+        description="At r = ε − ε': hard (the paper's) or smooth (value and slope shifted "
+        "to zero, E continuous).",
+    )
+    gain: PositiveFloat = Field(1.0, description="Multiplier of g (paper: 1).")
+    floor: PositiveFloat | None = Field(
+        None,
+        description="ε − r is clipped below this (counted as clip events), m; default ε'/50.",
+    )
+
+    @field_validator("exponent")
+    @classmethod
+    def _even(cls, k: int) -> int:
+        if k % 2:
+            raise ValueError(f"expected a positive even integer, got {k}")
+        return k
+
+    @model_validator(mode="after")
+    def _band_below_range(self) -> Proximity:
+        if self.band is not None and self.band >= self.range:
+            raise ValueError(
+                f"band: expected ε' < ε = {self.range}, got {self.band}"
+            )
+        return self
+
+    @property
+    def band_width(self) -> float:
+        """ε', m."""
+        return self.band if self.band is not None else self.range / 2.0
+
+    @property
+    def gap_floor(self) -> float:
+        """The clipping floor on ε − r, m."""
+        return self.floor if self.floor is not None else self.band_width / 50.0
+
+
+Interaction = Annotated[Repulsion | Proximity, Field(discriminator="kind")]
+
+
+class Exploration(Model):
+    """The paper's random-exploration escape from local minima (§7)."""
+
+    idle_time: PositiveFloat = Field(
+        5.0, description="A robot off ∂S and slower than speed_tolerance this long gets a kick, s."
+    )
+    speed: PositiveFloat = Field(1.0, description="Speed of the random kick, m/s.")
+
+
+class Control(Model):
+    """The controller of eq. 3: u = -k_s ∇f - c v - Σ ∇g."""
+
+    period: PositiveFloat | None = Field(
+        None, description="Control period, s; a multiple of physics.dt; default: dt."
+    )
+    damping: PositiveFloat = Field(1.0, description="c > 0, 1/s.")
+    shape_gain: PositiveFloat = Field(1.0, description="k_s (paper: 1).")
+    max_force: PositiveFloat | None = Field(
+        None, description="Actuator limit on ‖F‖, N; null = unlimited."
+    )
+    interactions: list[Interaction] = Field(
+        default_factory=list, description="Pairwise potentials: repulsion and/or proximity."
+    )
+    exploration: Exploration | None = Field(
+        None, description="Random kicks for robots stuck off the boundary; null = off."
+    )
+
+
+# ---------------------------------------------------------------- sensing
+
+
+class Sensing(Model):
+    """What a robot senses: relative positions of robots within range, nothing else."""
+
+    range: PositiveFloat | None = Field(
+        None, description="Sensing radius, m; default: the largest interaction range."
+    )
+    noise_std: NonNegativeFloat = Field(
+        0.0, description="Std of Gaussian noise on each sensed relative position, m (per axis)."
+    )
+    dropout: Probability = Field(
+        0.0, description="Probability that a neighbour in range is missed at a control tick."
+    )
+
+
+# ---------------------------------------------------------------- robots
+
+
+class Spread(Model):
+    """A per-robot value drawn uniformly from [mean - spread, mean + spread] with the seed."""
+
+    mean: FiniteFloat
+    spread: NonNegativeFloat = 0.0
+
+
+PerRobot = FiniteFloat | Spread
+
+
+class PositionsStart(Model):
+    """Explicit start positions."""
+
+    kind: Literal["positions"]
+    xy: list[Vec2] = Field(description="One [x, y] per robot, m.")
+
+
+class UniformStart(Model):
+    """Uniform in a box, with a minimum spacing (rejection sampling from the seed)."""
+
+    kind: Literal["uniform"]
+    box: Box = Field(description="[x0, y0, x1, y1], m.")
+    min_spacing: PositiveFloat | None = Field(
+        None, description="Minimum centre distance, m; default: 2.2 × the largest radius."
+    )
+
+    @field_validator("box")
+    @classmethod
+    def _box(cls, box: Box) -> Box:
+        return check_box(box, "box")
+
+
+class ClusterStart(Model):
+    """A compact hexagonal cluster around `center`, jittered from the seed."""
+
+    kind: Literal["cluster"]
+    center: Vec2 = Field((0.0, 0.0), description="Cluster centre, m.")
+    spacing: PositiveFloat | None = Field(
+        None, description="Lattice spacing, m; default: 2.5 × the largest radius."
+    )
+    jitter: NonNegativeFloat = Field(
+        0.0, description="Uniform jitter as a fraction of the free gap (0..1)."
+    )
+
+
+class RingStart(Model):
+    """Evenly spaced on a circle."""
+
+    kind: Literal["ring"]
+    center: Vec2 = Field((0.0, 0.0), description="Ring centre, m.")
+    radius: PositiveFloat = Field(description="Ring radius, m.")
+    phase: FiniteFloat = Field(0.0, description="Angle of robot 0, rad.")
+    jitter: NonNegativeFloat = Field(0.0, description="Uniform radial jitter, m.")
+
+
+Start = Annotated[
+    PositionsStart | UniformStart | ClusterStart | RingStart, Field(discriminator="kind")
+]
+
+
+class Robots(Model):
+    """The swarm: pymunk circular bodies."""
+
+    count: PositiveInt = Field(description="Number of robots N.")
+    radius: PerRobot = Field(0.3, description="Body radius, m.")
+    mass: PerRobot = Field(1.0, description="True mass, kg.")
+    nominal_mass: PositiveFloat | None = Field(
+        None, description="Mass the controller assumes (F = m_nominal u), kg; default: mean mass."
+    )
+    friction: PerRobot = Field(0.5, description="Contact friction coefficient (pymunk).")
+    elasticity: PerRobot = Field(0.0, description="Contact elasticity, 0..1 (pymunk).")
+    start: Start = Field(description="Initial positions; robots start at rest.")
+
+    @model_validator(mode="after")
+    def _ranges(self) -> Robots:
+        for key, low, high in (
+            ("radius", 0.0, None),
+            ("mass", 0.0, None),
+            ("friction", None, None),
+            ("elasticity", None, 1.0),
+        ):
+            v = getattr(self, key)
+            lo, hi = (v, v) if isinstance(v, float | int) else (v.mean - v.spread, v.mean + v.spread)
+            if low is not None and not lo > low:
+                raise ValueError(f"{key}: expected values > {low}, got {_show(v)}")
+            if key == "friction" and lo < 0:
+                raise ValueError(f"{key}: expected values >= 0, got {_show(v)}")
+            if key == "elasticity" and (lo < 0 or hi > high):
+                raise ValueError(f"{key}: expected values in [0, 1], got {_show(v)}")
+        if self.start.kind == "positions" and len(self.start.xy) != self.count:
+            raise ValueError(
+                f"start.xy: expected {self.count} positions (robots.count), got {len(self.start.xy)}"
+            )
+        return self
+
+    @property
+    def max_radius(self) -> float:
+        """Largest possible body radius, m."""
+        r = self.radius
+        return float(r) if isinstance(r, float | int) else r.mean + r.spread
+
+
+def _show(v: object) -> str:
+    return repr(v.model_dump()) if isinstance(v, Model) else repr(v)
+
+
+# ---------------------------------------------------------------- world
+
+
+class BoxObstacle(Model):
+    """A static axis-aligned (or rotated) box."""
+
+    kind: Literal["box"]
+    center: Vec2 = Field(description="Centre, m.")
+    size: tuple[PositiveFloat, PositiveFloat] = Field(description="Width and height, m.")
+    angle: FiniteFloat = Field(0.0, description="Rotation, rad.")
+    friction: NonNegativeFloat = Field(0.5, description="Contact friction.")
+    elasticity: Annotated[float, Field(ge=0, le=1)] = Field(0.0, description="Elasticity.")
+
+
+class CircleObstacle(Model):
+    """A static disc."""
+
+    kind: Literal["circle"]
+    center: Vec2 = Field(description="Centre, m.")
+    radius: PositiveFloat = Field(description="Radius, m.")
+    friction: NonNegativeFloat = Field(0.5, description="Contact friction.")
+    elasticity: Annotated[float, Field(ge=0, le=1)] = Field(0.0, description="Elasticity.")
+
+
+class SegmentObstacle(Model):
+    """A static thick segment (a wall)."""
+
+    kind: Literal["segment"]
+    a: Vec2 = Field(description="First end, m.")
+    b: Vec2 = Field(description="Second end, m.")
+    radius: NonNegativeFloat = Field(0.05, description="Half thickness, m.")
+    friction: NonNegativeFloat = Field(0.5, description="Contact friction.")
+    elasticity: Annotated[float, Field(ge=0, le=1)] = Field(0.0, description="Elasticity.")
+
+
+class PolygonObstacle(Model):
+    """A static convex polygon (pymunk takes the convex hull of the points)."""
+
+    kind: Literal["polygon"]
+    points: list[Vec2] = Field(min_length=3, description="Vertices, m.")
+    friction: NonNegativeFloat = Field(0.5, description="Contact friction.")
+    elasticity: Annotated[float, Field(ge=0, le=1)] = Field(0.0, description="Elasticity.")
+
+
+Obstacle = Annotated[
+    BoxObstacle | CircleObstacle | SegmentObstacle | PolygonObstacle, Field(discriminator="kind")
+]
+
+
+class Walls(Model):
+    """Four static walls around a box."""
+
+    kind: Literal["walls"]
+    box: Box = Field(description="Inner edges [x0, y0, x1, y1], m.")
+    thickness: PositiveFloat = Field(0.2, description="Wall thickness, m.")
+    friction: NonNegativeFloat = Field(0.5, description="Contact friction.")
+    elasticity: Annotated[float, Field(ge=0, le=1)] = Field(0.0, description="Elasticity.")
+
+    @field_validator("box")
+    @classmethod
+    def _box(cls, box: Box) -> Box:
+        return check_box(box, "box")
+
+
+# ---------------------------------------------------------------- time-varying
+
+
+class ScheduleEntry(Model):
+    """Switch the target shape at a time or once the formation has converged."""
+
+    at: NonNegativeFloat | Literal["converged"] = Field(
+        description="Time of the switch, s, or 'converged' (after the previous target converged)."
+    )
+    shape: ShapeSpec
+
+
+class RemoveRobots(Model):
+    """Robot failures: remove robots from the world."""
+
+    kind: Literal["remove_robots"]
+    at: NonNegativeFloat = Field(description="Time, s.")
+    robots: list[NonNegativeInt] | None = Field(None, description="Indices to remove.")
+    count: PositiveInt | None = Field(None, description="Or: this many, drawn from the seed.")
+
+    @model_validator(mode="after")
+    def _one(self) -> RemoveRobots:
+        if (self.robots is None) == (self.count is None):
+            raise ValueError("expected exactly one of 'robots' or 'count'")
+        return self
+
+
+class Kick(Model):
+    """Give robots a velocity in a random direction (a disturbance)."""
+
+    kind: Literal["kick"]
+    at: NonNegativeFloat = Field(description="Time, s.")
+    robots: Literal["all"] | list[NonNegativeInt] = Field("all", description="Whom to kick.")
+    speed: PositiveFloat = Field(1.0, description="Added speed, m/s.")
+
+
+Event = Annotated[RemoveRobots | Kick, Field(discriminator="kind")]
+
+
+# ---------------------------------------------------------------- output
+
+
+class Record(Model):
+    """What is saved."""
+
+    every: PositiveFloat = Field(0.1, description="Seconds between saved frames.")
+
+
+class Metrics(Model):
+    """Thresholds of the final metrics."""
+
+    tolerance: PositiveFloat = Field(0.1, description="'On the boundary': distance to ∂S, m.")
+    speed_tolerance: PositiveFloat = Field(0.05, description="'At rest': speed, m/s.")
+
+
+class Render(Model):
+    """How videos and figures look."""
+
+    fps: PositiveInt = Field(30, description="Video frames per second.")
+    size: tuple[PositiveInt, PositiveInt] = Field((960, 720), description="Width, height, px.")
+    trails: NonNegativeFloat = Field(3.0, description="Trail length, s (0: none).")
+    speed: PositiveFloat = Field(1.0, description="Simulated seconds per video second.")
+    show: list[
+        Literal["robots", "trails", "boundary", "edges", "sensing", "heatmap", "hud", "obstacles"]
+    ] = Field(
+        ["robots", "trails", "boundary", "edges", "hud", "obstacles"],
+        description="Layers drawn in videos.",
+    )
+
+
+# ---------------------------------------------------------------- scenario
+
+
+class Scenario(Model):
+    """A whole experiment. Required: robots, shape."""
+
+    name: str = Field("scenario", description="Name; default result dir renders/<name>/.")
+    seed: NonNegativeInt = Field(0, description="The one seed of the run.")
+    duration: PositiveFloat = Field(30.0, description="Simulated time, s.")
+    physics: Physics = Field(default_factory=Physics)
+    control: Control = Field(default_factory=Control)
+    sensing: Sensing = Field(default_factory=Sensing)
+    robots: Robots
+    shape: ShapeSpec
+    schedule: list[ScheduleEntry] = Field(default_factory=list)
+    obstacles: list[Obstacle] = Field(default_factory=list)
+    arena: Walls | None = Field(None, description="Walls around the world, or null.")
+    events: list[Event] = Field(default_factory=list)
+    record: Record = Field(default_factory=Record)
+    metrics: Metrics = Field(default_factory=Metrics)
+    render: Render = Field(default_factory=Render)
+
+    @property
+    def control_period(self) -> float:
+        """Control period, s (default: one physics step)."""
+        return self.control.period if self.control.period is not None else self.physics.dt
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control tick."""
+        return max(1, round(self.control_period / self.physics.dt))
+
+    @property
+    def sensing_range(self) -> float:
+        """Sensing radius, m: the explicit value or the largest interaction range."""
+        if self.sensing.range is not None:
+            return self.sensing.range
+        return max((ix.range for ix in self.control.interactions), default=0.0)
+
+    @property
+    def record_stride(self) -> int:
+        """Physics steps between saved frames."""
+        return max(1, round(self.record.every / self.physics.dt))
+
+    @property
+    def n_steps(self) -> int:
+        """Physics steps in the run."""
+        return int(math.ceil(self.duration / self.physics.dt - 1e-9))

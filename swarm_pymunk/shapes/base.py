@@ -1,0 +1,119 @@
+"""The shape-function interface: a boundary as the zero set of s, with f = s².
+
+Convention: s < 0 inside the shape, s > 0 outside, s = 0 on the boundary ∂S.
+Positions are (N, 2) float64 arrays in metres, y up. Robots descend f = s²,
+whose gradient is ∇f = 2 s ∇s (paper §4.2.1).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+
+Bounds = tuple[float, float, float, float]
+"""An axis-aligned box (x0, y0, x1, y1), metres."""
+
+
+class Shape(ABC):
+    """A target boundary given implicitly by a scalar field s(q)."""
+
+    @abstractmethod
+    def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return s(q) as (N,) and ∇s(q) as (N, 2) for positions q of shape (N, 2)."""
+
+    @property
+    @abstractmethod
+    def bounds(self) -> Bounds:
+        """A box (x0, y0, x1, y1) that contains the whole boundary ∂S, metres."""
+
+    def value(self, q: np.ndarray) -> np.ndarray:
+        """Return s(q), shape (N,)."""
+        return self.evaluate(q)[0]
+
+    def gradient(self, q: np.ndarray) -> np.ndarray:
+        """Return ∇s(q), shape (N, 2)."""
+        return self.evaluate(q)[1]
+
+    def f_and_grad(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return the shape function f = s² (N,) and ∇f = 2 s ∇s (N, 2)."""
+        s, g = self.evaluate(q)
+        return s * s, 2.0 * s[:, None] * g
+
+    def boundary(self, resolution: int = 400) -> list[np.ndarray]:
+        """Sample the zero set as closed polylines, each (M, 2), metres.
+
+        The default contours s on a grid of `resolution` cells over the padded bounds;
+        analytic shapes override it with their exact parametrisation.
+        """
+        return contour_zero_set(self, resolution)
+
+    @property
+    def constraint_points(self) -> np.ndarray | None:
+        """Points the field was fitted to, (m, 2), or None for analytic shapes."""
+        return None
+
+
+def contour_zero_set(shape: Shape, resolution: int = 400, pad: float = 0.1) -> list[np.ndarray]:
+    """Contour s = 0 on a regular grid over `shape.bounds` padded by `pad` of its size.
+
+    Returns the closed (and, at the grid edge, open) polylines of the zero set, each (M, 2).
+    """
+    import contourpy
+
+    x0, y0, x1, y1 = shape.bounds
+    w, h = x1 - x0, y1 - y0
+    margin = pad * max(w, h, 1e-9)
+    n = max(int(resolution), 8)
+    xs = np.linspace(x0 - margin, x1 + margin, n)
+    ys = np.linspace(y0 - margin, y1 + margin, max(int(n * (h + 2 * margin) / (w + 2 * margin)), 8))
+    gx, gy = np.meshgrid(xs, ys)
+    s = shape.value(np.column_stack([gx.ravel(), gy.ravel()])).reshape(gx.shape)
+    gen = contourpy.contour_generator(gx, gy, s, line_type=contourpy.LineType.Separate)
+    return [np.asarray(line, dtype=float) for line in gen.lines(0.0) if len(line) >= 3]
+
+
+class Scaled(Shape):
+    """A shape whose field is multiplied by a positive constant (same zero set).
+
+    Used for normalisation: scale = 1 / mean |∇s| on the boundary makes |∇s| ≈ 1 there,
+    so gains mean the same on every shape.
+    """
+
+    def __init__(self, inner: Shape, scale: float):
+        if not np.isfinite(scale) or scale <= 0:
+            raise ValueError(f"shape scale must be a positive finite number, got {scale}")
+        self.inner = inner
+        self.scale = float(scale)
+
+    def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return the scaled s (N,) and ∇s (N, 2)."""
+        s, g = self.inner.evaluate(q)
+        return self.scale * s, self.scale * g
+
+    @property
+    def bounds(self) -> Bounds:
+        """The inner shape's bounds."""
+        return self.inner.bounds
+
+    def boundary(self, resolution: int = 400) -> list[np.ndarray]:
+        """The inner shape's boundary (scaling keeps the zero set)."""
+        return self.inner.boundary(resolution)
+
+    @property
+    def constraint_points(self) -> np.ndarray | None:
+        """The inner shape's constraint points."""
+        return self.inner.constraint_points
+
+
+def normalized(shape: Shape, samples: int = 2000) -> Scaled:
+    """Rescale `shape` so that the mean of |∇s| over its sampled boundary is 1."""
+    pts = np.concatenate(shape.boundary(max(samples // 4, 100)))
+    grad_norm = np.linalg.norm(shape.gradient(pts), axis=1)
+    return Scaled(shape, 1.0 / float(np.mean(grad_norm)))
+
+
+def boundary_distance(shape: Shape, q: np.ndarray, floor: float = 1e-12) -> np.ndarray:
+    """First-order distance to ∂S, |s| / ‖∇s‖, shape (N,), metres."""
+    s, g = shape.evaluate(q)
+    return np.abs(s) / np.maximum(np.linalg.norm(g, axis=1), floor)

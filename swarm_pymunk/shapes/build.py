@@ -1,0 +1,30 @@
+"""Turn a validated `shape:` block into a Shape."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from swarm_pymunk.schema import shapes as spec_types
+from swarm_pymunk.shapes.analytic import Circle, Ellipse, Star, Superellipse
+from swarm_pymunk.shapes.base import Shape, normalized
+
+
+def build_shape(spec: spec_types.ShapeBase, base_dir: str | Path | None = None) -> Shape:
+    """Build the field described by `spec`; relative file paths resolve against `base_dir`."""
+    shape = _build_raw(spec, Path(base_dir) if base_dir is not None else Path.cwd())
+    return normalized(shape) if spec.normalize else shape
+
+
+def _build_raw(spec: spec_types.ShapeBase, base_dir: Path) -> Shape:
+    match spec:
+        case spec_types.CircleShape():
+            return Circle(spec.center, spec.radius)
+        case spec_types.EllipseShape():
+            return Ellipse(spec.center, spec.a, spec.b, spec.angle)
+        case spec_types.SuperellipseShape():
+            return Superellipse(spec.center, spec.a, spec.b, spec.exponent, spec.angle)
+        case spec_types.StarShape():
+            return Star(spec.center, spec.radius, spec.amplitude, spec.lobes, spec.phase)
+    from swarm_pymunk.shapes.general import build_general
+
+    return build_general(spec, base_dir)
