@@ -115,6 +115,7 @@ def _load_raw(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict[str, Any], 
         raise ScenarioError(
             "", f"expected a mapping of keys at the top level, got {type(data).__name__}", 1, source
         )
+    _absolute_paths(data, path.resolve().parent)
     base = data.pop("base", None)
     if base is None:
         return data, lines
@@ -213,6 +214,19 @@ def load_scenario(
         raise _convert(exc, data, lines, source) from None
     _check_cross(scenario, lines, source)
     return scenario
+
+
+def _absolute_paths(data: Any, base: Path) -> None:
+    """Make `path` keys of image shapes absolute, so a resolved scenario runs from anywhere."""
+    if isinstance(data, dict):
+        if data.get("kind") == "image" and isinstance(data.get("path"), str):
+            if not os.path.isabs(data["path"]):
+                data["path"] = str((base / data["path"]).resolve())
+        for v in data.values():
+            _absolute_paths(v, base)
+    elif isinstance(data, list):
+        for v in data:
+            _absolute_paths(v, base)
 
 
 def scenario_base_dir(path: str | os.PathLike[str] | None) -> Path:

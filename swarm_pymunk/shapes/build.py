@@ -28,3 +28,12 @@ def _build_raw(spec: spec_types.ShapeBase, base_dir: Path) -> Shape:
     from swarm_pymunk.shapes.general import build_general
 
     return build_general(spec, base_dir)
+
+
+def scenario_shapes(scenario) -> list[Shape]:  # noqa: ANN001 - Scenario, kept import-free
+    """The targets of a scenario in order: index 0 is `shape`, k is `schedule[k-1].shape`.
+
+    File paths inside shapes are absolute once the scenario is loaded.
+    """
+    specs = [scenario.shape] + [entry.shape for entry in scenario.schedule]
+    return [build_shape(spec) for spec in specs]
