@@ -3,6 +3,7 @@
 from swarm_pymunk.result import Result
 from swarm_pymunk.scenario import ScenarioError, ScenarioWarning, load_scenario
 from swarm_pymunk.schema.scenario import Scenario
+from swarm_pymunk.sim import simulate
 
 __version__ = "0.1.0"
 
@@ -13,4 +14,5 @@ __all__ = [
     "ScenarioWarning",
     "__version__",
     "load_scenario",
+    "simulate",
 ]

@@ -38,6 +38,8 @@ class Result:
         reason: why the run failed or was interrupted, else ''.
         events: log of what happened (time, kind and details), JSON-serialisable dicts.
         manifest: versions, seed, wall time, git describe; filled by `simulate`.
+        radii: (N,) float64 body radii, m.
+        masses: (N,) float64 true masses, kg.
     """
 
     scenario: Scenario
@@ -53,6 +55,8 @@ class Result:
     reason: str = ""
     events: list[dict[str, Any]] = field(default_factory=list)
     manifest: dict[str, Any] = field(default_factory=dict)
+    radii: np.ndarray | None = None
+    masses: np.ndarray | None = None
 
     @property
     def n_robots(self) -> int:
@@ -88,6 +92,10 @@ class Result:
             "alive": self.alive,
             "edges": self.edges,
         }
+        if self.radii is not None:
+            arrays["radii"] = self.radii
+        if self.masses is not None:
+            arrays["masses"] = self.masses
         arrays.update({f"series_{k}": v for k, v in self.series.items()})
         tmp = out / "trajectory.tmp.npz"
         with open(tmp, "wb") as fh:
@@ -123,6 +131,8 @@ class Result:
             reason=manifest.get("reason", ""),
             events=events,
             manifest=manifest,
+            radii=arrays.get("radii"),
+            masses=arrays.get("masses"),
         )
 
 

@@ -6,7 +6,13 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
-from swarm_pymunk.schema.common import FiniteFloat, Model, PositiveFloat, Vec2
+from swarm_pymunk.schema.common import (
+    FiniteFloat,
+    Model,
+    NonNegativeFloat,
+    PositiveFloat,
+    Vec2,
+)
 
 
 class ShapeBase(Model):
@@ -64,65 +70,108 @@ class StarShape(ShapeBase):
 
 
 class GeneralShapeBase(ShapeBase):
-    """Options of the fitted (thin-plate-spline) shapes of paper §6."""
+    """Options of the fitted (thin-plate-spline) shapes of paper §6.
+
+    Constraint points: points on ∂S (s = 0), each offset by d along the inward (s = −d)
+    and outward (s = +d) normals, d clipped where strokes or gaps are thin; the explicit
+    `inside`/`outside` points; and a `frame` ring of outside points far out.
+    """
 
     eval: Literal["exact", "grid", "auto"] = Field(
         "auto",
-        description="How the fitted field is evaluated each tick: exact TPS sum, a cached "
-        "bicubic grid, or auto (grid when it is faster).",
+        description="How the fitted field is evaluated each tick: the exact TPS sum "
+        "(O(m) per robot), a cached bicubic grid (built once), or auto (grid from "
+        "64 constraint points up, exact below).",
+    )
+    grid_resolution: Annotated[int, Field(ge=32, le=2000, strict=True)] = Field(
+        200,
+        description="Grid cells along the longer side of the shape's box (eval: grid); "
+        "the grid covers the box padded by a quarter of that side, exact outside.",
+    )
+    offset: NonNegativeFloat | None = Field(
+        None,
+        description="Normal offset d of the automatic off-boundary points, m (default: "
+        "the spacing of the boundary points); 0 = no automatic offsets.",
+    )
+    inside: list[Vec2] = Field(
+        default_factory=list,
+        description="Extra points inside the shape, [x, y] m; s there = −(distance to ∂S).",
+    )
+    outside: list[Vec2] = Field(
+        default_factory=list,
+        description="Extra points outside the shape, [x, y] m; s there = +(distance to ∂S).",
+    )
+    frame: NonNegativeFloat = Field(
+        2.0,
+        description="Radius of a ring of 64 outside points valued by their distance to ∂S, "
+        "as a multiple of half the diagonal of the shape's box; keeps s growing away from "
+        "the shape (a bare TPS tilts and turns negative far out). 0 = no ring.",
+    )
+
+
+class _Outlined(GeneralShapeBase):
+    """Fitted shapes whose outline is resampled evenly."""
+
+    spacing: PositiveFloat | None = Field(
+        None,
+        description="Distance between boundary constraint points along the outline, m "
+        "(default: the smaller side of the outline's box / 40, but at least the "
+        "outline length / 800).",
     )
 
 
 class TpsShape(GeneralShapeBase):
-    """A thin-plate spline through boundary points (s = 0) and inside/outside points."""
+    """A thin-plate spline through the given boundary points (s = 0), as in paper §6."""
 
     kind: Literal["tps"]
     boundary: list[list[Vec2]] = Field(
-        description="One or more closed curves, each a list of [x, y] points on ∂S, m."
-    )
-    inside: list[Vec2] = Field(default_factory=list, description="Points with s = -offset.")
-    outside: list[Vec2] = Field(default_factory=list, description="Points with s = +offset.")
-    offset: PositiveFloat | None = Field(
-        None,
-        description="Normal offset d of the automatic off-boundary constraints, m "
-        "(default: a fraction of the shape's size).",
+        min_length=1,
+        description="One or more closed curves, each a list of [x, y] points on ∂S in order, "
+        "m (at least 3 per curve); used as given, not resampled. Curves nested in an odd "
+        "number of others are holes.",
     )
 
 
-class PolygonShape(GeneralShapeBase):
-    """A closed polygon, smoothed through a thin-plate spline."""
+class PolygonShape(_Outlined):
+    """A closed simple polygon, resampled and smoothed through a thin-plate spline."""
 
     kind: Literal["polygon"]
-    points: list[Vec2] = Field(description="Vertices in order, m (at least 3).")
+    points: list[Vec2] = Field(min_length=3, description="Vertices in order, [x, y] m (>= 3).")
 
 
-class TextShape(GeneralShapeBase):
+class TextShape(_Outlined):
     """The outline of `text` in `font`, scaled to `height` and centred on `center`."""
 
     kind: Literal["text"]
-    text: str = Field(description="The string to draw.")
+    text: str = Field(min_length=1, description="The string to draw (one line).")
     height: PositiveFloat = Field(description="Height of the text's bounding box, m.")
     center: Vec2 = Field((0.0, 0.0), description="Centre of the bounding box, m.")
-    font: str = Field("DejaVu Sans", description="Font family (matplotlib font lookup).")
+    font: str = Field(
+        "DejaVu Sans",
+        description="Font family (matplotlib lookup; an unknown family is an error, not a "
+        "fallback), a generic family (sans-serif, serif, monospace), or a .ttf/.otf path.",
+    )
 
 
-class ImageShape(GeneralShapeBase):
-    """The contours of a black-and-white mask image."""
+class ImageShape(_Outlined):
+    """The contours of a black-and-white mask image (dark = inside)."""
 
     kind: Literal["image"]
-    path: str = Field(description="Image file, relative to the scenario file.")
+    path: str = Field(description="Image file (PNG, JPEG, ...), relative to the scenario file.")
     threshold: Annotated[float, Field(gt=0, lt=1, allow_inf_nan=False)] = Field(
-        0.5, description="Grey level (0..1) separating inside (dark) from outside."
+        0.5, description="Grey level (0..1) separating inside (darker) from outside."
     )
     height: PositiveFloat = Field(description="Height of the mask's bounding box, m.")
     center: Vec2 = Field((0.0, 0.0), description="Centre of the bounding box, m.")
 
 
 class UnionShape(ShapeBase):
-    """A union of disjoint shapes: s = min over the parts."""
+    """A union of disjoint shapes: s = min over the parts (each part keeps its own field)."""
 
     kind: Literal["union"]
-    shapes: list[ShapeSpec] = Field(description="The parts (at least 2).")
+    shapes: list[ShapeSpec] = Field(
+        min_length=2, description="The parts (at least 2); their insides must not overlap."
+    )
 
 
 ShapeSpec = Annotated[

@@ -1,0 +1,47 @@
+"""Pre-run report: the scenario's numbers and the paper's §4.1 assumptions."""
+
+from __future__ import annotations
+
+from swarm_pymunk.schema.scenario import Proximity, Repulsion, Scenario
+
+
+def assumption_report(scenario: Scenario) -> tuple[list[str], list[str]]:
+    """Return (report lines, warnings) for `swarm-pymunk check` and the pre-run warning."""
+    lines = [
+        f"robots: {scenario.robots.count}, radius {_fmt(scenario.robots.radius)} m, "
+        f"mass {_fmt(scenario.robots.mass)} kg",
+        f"time: {scenario.duration} s, dt {scenario.physics.dt} s, control every "
+        f"{scenario.substeps} step(s), {scenario.n_steps} steps",
+        f"sensing range: {scenario.sensing_range} m, noise {scenario.sensing.noise_std} m, "
+        f"dropout {scenario.sensing.dropout}",
+    ]
+    problems: list[str] = []
+    delta = next((ix.range for ix in scenario.control.interactions if isinstance(ix, Repulsion)), None)
+    eps = next((ix.range for ix in scenario.control.interactions if isinstance(ix, Proximity)), None)
+    for ix in scenario.control.interactions:
+        if isinstance(ix, Repulsion):
+            lines.append(f"repulsion: δ = {ix.range} m, k1 = {ix.exponent}, cutoff {ix.cutoff}")
+        else:
+            graph = ix.graph if isinstance(ix.graph, str) else f"{len(ix.graph.edges)} edges"
+            lines.append(
+                f"proximity: ε = {ix.range} m, ε' = {ix.band_width} m, k2 = {ix.exponent}, graph {graph}"
+            )
+    if scenario.sensing_range < max((ix.range for ix in scenario.control.interactions), default=0):
+        problems.append(
+            f"sensing.range = {scenario.sensing_range} m is below an interaction range: "
+            "robots cannot sense every neighbour the law needs"
+        )
+    from swarm_pymunk.shapes.build import scenario_shapes
+    from swarm_pymunk.shapes.capacity import assess
+
+    for k, shape in enumerate(scenario_shapes(scenario)):
+        label = "shape" if k == 0 else f"schedule.{k - 1}.shape"
+        report = assess(shape, delta=delta, epsilon=eps, n_robots=scenario.robots.count)
+        lines += [f"{label}: {line}" for line in report.lines()]
+        problems += [f"{label}: {w}" for w in report.warnings()]
+    return lines, problems
+
+
+def _fmt(v: object) -> str:
+    mean = getattr(v, "mean", None)
+    return f"{mean} ± {v.spread}" if mean is not None else f"{v}"  # type: ignore[attr-defined]

@@ -1,0 +1,167 @@
+"""The `swarm-pymunk` command (also `python -m swarm_pymunk`).
+
+Exit codes: 0 done, 1 the run failed (blow-up) or was interrupted, 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from pathlib import Path
+from typing import Any
+
+from swarm_pymunk.scenario import ScenarioError, ScenarioWarning, load_scenario, parse_set
+
+EXAMPLES = {
+    "run": """examples:
+  swarm-pymunk run scenarios/paper/fig4e-star-both.yaml
+  swarm-pymunk run scenarios/paper/fig4c-star-repulsion.yaml --set robots.mass=2 --video gif
+  swarm-pymunk run my.yaml --out renders/try1 --set control.interactions.0.range=3 --quiet""",
+    "check": """examples:
+  swarm-pymunk check scenarios/paper/fig4e-star-both.yaml
+  swarm-pymunk check my.yaml --set robots.count=120""",
+    "schema": """examples:
+  swarm-pymunk schema > scenario.schema.json""",
+}
+
+
+def _add_set(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scenario key (dotted, list indices allowed; value read as YAML)",
+    )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="swarm-pymunk",
+        description="Decentralized shape-generation controllers (Hsieh, Kumar & Chaimowicz 2008) "
+        "on pymunk robots: run scenarios headless, render, sweep.",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="Run 'swarm-pymunk COMMAND --help' for a command's options and examples.",
+    )
+    from swarm_pymunk import __version__
+
+    parser.add_argument("--version", action="version", version=f"swarm_pymunk {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    def add(name: str, help_: str) -> argparse.ArgumentParser:
+        return sub.add_parser(
+            name, help=help_, description=help_, epilog=EXAMPLES.get(name),
+            formatter_class=argparse.RawDescriptionHelpFormatter,
+        )
+
+    run = add("run", "run a scenario file and write its result directory")
+    run.add_argument("scenario", help="scenario YAML file")
+    run.add_argument("--out", help="result directory (default: renders/<scenario name>/)")
+    _add_set(run)
+    run.add_argument(
+        "--video", choices=["mp4", "gif", "none"], default=None,
+        help="video to write into the result directory (default: mp4 when the renderer is "
+        "available)",
+    )
+    run.add_argument("--quiet", action="store_true", help="no progress bar or summary")
+
+    check = add("check", "validate a scenario and report the paper's assumptions, without running")
+    check.add_argument("scenario", help="scenario YAML file")
+    _add_set(check)
+
+    add("schema", "print the JSON Schema of scenario files")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command is None:
+        parser.print_help()
+        return 2
+    try:
+        return _dispatch(args)
+    except ScenarioError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _dispatch(args: argparse.Namespace) -> int:
+    if args.command == "schema":
+        from swarm_pymunk.schema.scenario import Scenario
+
+        print(json.dumps(Scenario.model_json_schema(), indent=2))
+        return 0
+    if args.command == "check":
+        return _check(args)
+    if args.command == "run":
+        return _run(args)
+    raise AssertionError(args.command)  # argparse admits only the commands above
+
+
+def _overrides(sets: list[str]) -> dict[str, Any]:
+    return dict(parse_set(s) for s in sets)
+
+
+def _load(args: argparse.Namespace) -> Any:
+    path = Path(args.scenario)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ScenarioWarning)
+        scenario = load_scenario(path, _overrides(args.sets))
+    for w in caught:
+        if issubclass(w.category, ScenarioWarning):
+            print(f"warning: {w.message}", file=sys.stderr)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return scenario
+
+
+def _check(args: argparse.Namespace) -> int:
+    from swarm_pymunk.checks import assumption_report
+
+    scenario = _load(args)
+    lines, problems = assumption_report(scenario)
+    print(f"{args.scenario}: valid scenario '{scenario.name}'")
+    for line in lines:
+        print(f"  {line}")
+    for p in problems:
+        print(f"warning: {p}", file=sys.stderr)
+    return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    from swarm_pymunk.sim import simulate
+
+    scenario = _load(args)
+    out = Path(args.out) if args.out else Path("renders") / scenario.name
+    result = simulate(scenario, progress=not args.quiet)
+    result.save(out)
+    video = args.video
+    written = _render(result, out, video, quiet=args.quiet)
+    if not args.quiet:
+        m = result.metrics
+        print(f"{result.status}: {scenario.name} -> {out}/")
+        for key in ("boundary_error_max", "on_boundary_fraction", "min_separation", "converged_time",
+                    "contacts", "wall_time"):
+            print(f"  {key}: {m.get(key)}")
+        for path in written:
+            print(f"  wrote {path}")
+    if result.status != "completed":
+        print(f"run {result.status}: {result.reason}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _render(result: Any, out: Path, video: str | None, *, quiet: bool) -> list[Path]:
+    try:
+        from swarm_pymunk.render import render_outputs
+    except ImportError:
+        if video not in (None, "none"):
+            raise ScenarioError("--video", "the renderer is not available in this installation") from None
+        return []
+    return render_outputs(result, out, video=video or "mp4", progress=not quiet)

@@ -1,0 +1,218 @@
+"""The control law of eq. 3 and the pair potentials of eq. 4 and 5, as pure numpy.
+
+    u_i = -k_s ∇f(q_i) - c v_i - Σ_{j ∈ N_i} ∇_i g_ij(q_i - q_j),   f = s², ∇f = 2 s ∇s
+
+Units: positions m, velocities m/s, u m/s² (an acceleration; the actuator multiplies by
+the nominal mass). Pair forces are accumulated per robot with `np.bincount` over the sensed
+pairs, which come sorted by (i, j), so each robot sums its own neighbours in a fixed order.
+
+Singularities never give inf or NaN: repulsion clips r below `floor` (default δ/20) and
+proximity clips the gap ε − r below `floor` (default ε'/50); each clipped pair is counted.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from swarm_pymunk.schema.scenario import Control, Proximity, Repulsion
+from swarm_pymunk.sensing import Sensed
+from swarm_pymunk.shapes.base import Shape
+
+
+@dataclass(frozen=True, slots=True)
+class RepulsionLaw:
+    """g = gain · r^-k on pairs with r < δ; `smooth` shifts value and slope to 0 at δ."""
+
+    delta: float
+    k: int
+    gain: float
+    smooth: bool
+    floor: float
+
+    @classmethod
+    def from_spec(cls, spec: Repulsion) -> RepulsionLaw:
+        """Build from a validated `repulsion` block."""
+        return cls(spec.range, spec.exponent, spec.gain, spec.cutoff == "smooth", spec.r_floor)
+
+    def magnitude(self, r: np.ndarray) -> tuple[np.ndarray, int]:
+        """-dg/dr ≥ 0 (push apart) at distances r (P,), and the number of clipped pairs."""
+        clipped = r < self.floor
+        rc = np.maximum(r, self.floor)
+        mag = self.gain * self.k * rc ** (-self.k - 1)
+        if self.smooth:
+            mag = mag - self.gain * self.k * self.delta ** (-self.k - 1)
+        return mag, int(np.count_nonzero(clipped))
+
+    def potential(self, r: np.ndarray) -> np.ndarray:
+        """g(r) for pairs with r < δ (P,), with the same clipping as the force."""
+        rc = np.maximum(r, self.floor)
+        g = self.gain * rc ** (-self.k)
+        if self.smooth:
+            d = self.delta
+            g = g - self.gain * d ** (-self.k) + self.gain * self.k * d ** (-self.k - 1) * (rc - d)
+        return g
+
+
+@dataclass(frozen=True, slots=True)
+class ProximityLaw:
+    """g = gain · (ε − r)^-k on edges of G_d with r ≥ ε − ε'; a barrier at r → ε."""
+
+    epsilon: float
+    band: float
+    k: int
+    gain: float
+    smooth: bool
+    floor: float
+
+    @classmethod
+    def from_spec(cls, spec: Proximity) -> ProximityLaw:
+        """Build from a validated `proximity` block."""
+        return cls(
+            spec.range, spec.band_width, spec.exponent, spec.gain, spec.cutoff == "smooth",
+            spec.gap_floor,
+        )
+
+    def magnitude(self, r: np.ndarray) -> tuple[np.ndarray, int]:
+        """dg/dr ≥ 0 (pull together) at distances r (P,) in the band, and the clip count."""
+        gap = self.epsilon - r
+        clipped = gap < self.floor
+        gc = np.maximum(gap, self.floor)
+        mag = self.gain * self.k * gc ** (-self.k - 1)
+        if self.smooth:
+            mag = mag - self.gain * self.k * self.band ** (-self.k - 1)
+        return mag, int(np.count_nonzero(clipped))
+
+    def potential(self, r: np.ndarray) -> np.ndarray:
+        """g(r) for edges in the band (P,), with the same clipping as the force."""
+        gc = np.maximum(self.epsilon - r, self.floor)
+        g = self.gain * gc ** (-self.k)
+        if self.smooth:
+            b = self.band
+            # shift value and slope to zero at r0 = ε − ε', where the gap equals ε'
+            g = g - self.gain * b ** (-self.k) - self.gain * self.k * b ** (-self.k - 1) * (b - gc)
+        return g
+
+
+@dataclass(frozen=True, slots=True)
+class ControlOutput:
+    """One control tick's result.
+
+    Attributes:
+        u: (N, 2) commanded accelerations, m/s².
+        s: (N,) shape field at the robots.
+        grad_s: (N, 2) its gradient.
+        repulsion_clips: pairs clipped at the repulsion floor this tick.
+        proximity_clips: edges clipped at the proximity floor this tick.
+    """
+
+    u: np.ndarray
+    s: np.ndarray
+    grad_s: np.ndarray
+    repulsion_clips: int
+    proximity_clips: int
+
+
+class Controller:
+    """Eq. 3 for every robot, from what each senses. Gains are checked once, at construction.
+
+    Args:
+        spec: the validated `control` block.
+        edges: (E, 2) int, the static proximity graph G_d (start-order indices).
+        n_robots: N.
+    """
+
+    def __init__(self, spec: Control, edges: np.ndarray, n_robots: int):
+        self.shape_gain = float(spec.shape_gain)
+        self.damping = float(spec.damping)
+        self.repulsion = [RepulsionLaw.from_spec(x) for x in spec.interactions if x.kind == "repulsion"]
+        prox = [ProximityLaw.from_spec(x) for x in spec.interactions if x.kind == "proximity"]
+        self.proximity = prox[0] if prox else None
+        self.n = int(n_robots)
+        edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+        # directed edge keys i·N + j, sorted, for membership tests against the sensed pairs
+        both = np.concatenate([edges, edges[:, ::-1]]) if len(edges) else edges
+        self.edge_keys = np.unique(both[:, 0] * self.n + both[:, 1]) if len(both) else both[:, 0]
+
+    def __call__(self, q: np.ndarray, v: np.ndarray, sensed: Sensed, shape: Shape) -> ControlOutput:
+        """u for positions q (N, 2), velocities v (N, 2), sensed pairs and the current target."""
+        s, grad_s = shape.evaluate(q)
+        u = (-2.0 * self.shape_gain) * s[:, None] * grad_s - self.damping * v
+        rep_clips = prox_clips = 0
+        if len(sensed.src):
+            r = np.hypot(sensed.rel[:, 0], sensed.rel[:, 1])
+            unit = _unit(sensed.rel, r, sensed.src, sensed.dst)
+            for law in self.repulsion:
+                near = r < law.delta
+                mag, clips = law.magnitude(r[near])
+                rep_clips += clips
+                u += _accumulate(sensed.src[near], mag[:, None] * unit[near], self.n)
+            if self.proximity is not None and len(self.edge_keys):
+                law = self.proximity
+                on_edge = _member(sensed.keys, self.edge_keys)
+                band = on_edge & (r >= law.epsilon - law.band)
+                mag, prox_clips = law.magnitude(r[band])
+                u -= _accumulate(sensed.src[band], mag[:, None] * unit[band], self.n)
+        return ControlOutput(u, s, grad_s, rep_clips, prox_clips)
+
+    def pair_energy(self, q: np.ndarray, alive: np.ndarray, edges: np.ndarray) -> float:
+        """Σ over undirected pairs of g (true positions): repulsion within δ, proximity on G_d."""
+        total = 0.0
+        if self.repulsion:
+            from scipy.spatial import cKDTree
+
+            idx = np.flatnonzero(alive)
+            reach = max(law.delta for law in self.repulsion)
+            if len(idx) > 1:
+                pairs = cKDTree(q[idx]).query_pairs(reach, output_type="ndarray")
+                if len(pairs):
+                    a, b = idx[pairs[:, 0]], idx[pairs[:, 1]]
+                    r = np.hypot(*(q[a] - q[b]).T)
+                    for law in self.repulsion:
+                        total += float(law.potential(r[r < law.delta]).sum())
+        if self.proximity is not None and len(edges):
+            law = self.proximity
+            ok = alive[edges[:, 0]] & alive[edges[:, 1]]
+            e = edges[ok]
+            r = np.hypot(*(q[e[:, 0]] - q[e[:, 1]]).T)
+            total += float(law.potential(r[r >= law.epsilon - law.band]).sum())
+        return total
+
+
+def _unit(rel: np.ndarray, r: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """rel / r, with a fixed direction (±x by index order) for coincident robots."""
+    out = np.empty_like(rel)
+    ok = r > 0
+    out[ok] = rel[ok] / r[ok, None]
+    if not ok.all():
+        sign = np.where(src[~ok] < dst[~ok], 1.0, -1.0)
+        out[~ok] = np.column_stack([sign, np.zeros_like(sign)])
+    return out
+
+
+def _accumulate(index: np.ndarray, values: np.ndarray, n: int) -> np.ndarray:
+    """Sum rows of values (P, 2) into (n, 2) by index (P,), in order of appearance."""
+    if len(index) == 0:
+        return np.zeros((n, 2))
+    fx = np.bincount(index, weights=values[:, 0], minlength=n)
+    fy = np.bincount(index, weights=values[:, 1], minlength=n)
+    return np.column_stack([fx, fy])
+
+
+def _member(keys: np.ndarray, sorted_set: np.ndarray) -> np.ndarray:
+    """Boolean (P,): keys[p] is in sorted_set."""
+    pos = np.searchsorted(sorted_set, keys)
+    pos = np.minimum(pos, len(sorted_set) - 1)
+    return sorted_set[pos] == keys
+
+
+def actuate(u: np.ndarray, nominal_mass: float, max_force: float | None) -> np.ndarray:
+    """Actuator force F = m_nominal · u, each row clipped to ‖F‖ <= max_force, N. (N, 2)."""
+    f = nominal_mass * u
+    if max_force is not None:
+        norm = np.hypot(f[:, 0], f[:, 1])
+        over = norm > max_force
+        if over.any():
+            f[over] *= (max_force / norm[over])[:, None]
+    return f

@@ -1,0 +1,275 @@
+"""Video frames from a Result: robots, trails, edges, sensing rings, boundary and HUD.
+
+The fixed layers (background, heat map, obstacles, arena, boundary) come from
+`static_layer`, once per target; everything that moves is rasterised with numpy
+(`raster.Canvas`) into a reused (height, width, 3) uint8 buffer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+
+import numpy as np
+
+from swarm_pymunk.render.data import (
+    ShapeCache,
+    robot_radii,
+    scene_bounds,
+    shape_indices,
+)
+from swarm_pymunk.render.glyphs import atlas
+from swarm_pymunk.render.raster import Canvas
+from swarm_pymunk.render.static import static_layer
+from swarm_pymunk.render.style import Style, robot_palette
+from swarm_pymunk.render.view import Box, View, exact_view, fit_view
+from swarm_pymunk.shapes.base import boundary_distance
+
+LAYERS = ("robots", "trails", "boundary", "edges", "sensing", "heatmap", "hud", "obstacles")
+"""Layer names of `render.show`."""
+
+COLOR_BY = ("state", "robot")
+_MAX_TRAIL_POINTS = 48  # saved frames per trail; longer trails are subsampled evenly
+
+
+def check_layers(show: Iterable[str]) -> frozenset[str]:
+    """Validate layer names; raise ValueError naming the unknown ones and the allowed."""
+    layers = frozenset(show)
+    unknown = sorted(layers - set(LAYERS))
+    if unknown:
+        raise ValueError(f"show: unknown layer(s) {unknown}; expected any of {list(LAYERS)}")
+    return layers
+
+
+class FrameRenderer:
+    """Draws frames of one Result at one size and framing.
+
+    Args:
+        result: the run to draw (only read).
+        size: (width, height) px; default `scenario.render.size`.
+        show: layer names (`LAYERS`); default `scenario.render.show`.
+        trails: trail length, s (0: none); default `scenario.render.trails`.
+        bounds: world box (x0, y0, x1, y1), m, to show (widened to the frame's aspect);
+            default: fitted to the arena, or to targets, obstacles and robots.
+        color_by: 'state' (blue on ∂S within metrics.tolerance, orange off it) or 'robot'
+            (a hue per robot, trails too).
+        style: colours and widths; default `Style.for_height(height)`.
+    """
+
+    def __init__(
+        self,
+        result,  # noqa: ANN001 - Result
+        *,
+        size: tuple[int, int] | None = None,
+        show: Iterable[str] | None = None,
+        trails: float | None = None,
+        bounds: Box | None = None,
+        color_by: str = "state",
+        style: Style | None = None,
+    ):
+        scenario = result.scenario
+        width, height = (int(v) for v in (size if size is not None else scenario.render.size))
+        if width < 2 or height < 2:
+            raise ValueError(f"size: expected at least 2×2 px, got {width}×{height}")
+        if color_by not in COLOR_BY:
+            raise ValueError(f"color_by: expected one of {list(COLOR_BY)}, got {color_by!r}")
+        self.result = result
+        self.show = check_layers(show if show is not None else scenario.render.show)
+        self.trails = float(trails if trails is not None else scenario.render.trails)
+        self.color_by = color_by
+        self.shapes = ShapeCache(scenario)
+        if bounds is not None:
+            self.view: View = exact_view(bounds, width, height)
+        else:
+            self.view = fit_view(scene_bounds(result, self.shapes), width, height)
+        self.style = style if style is not None else Style.for_height(height)
+        self.canvas = Canvas(width, height)
+        self.times = np.asarray(result.times, dtype=float)
+        self.positions = result.positions
+        self.alive = np.asarray(result.alive, dtype=bool)
+        self.radii = robot_radii(result)
+        self.shape_index = shape_indices(result)
+        self.n = int(self.positions.shape[1])
+        self.palette = robot_palette(self.n)
+        self.tolerance = float(scenario.metrics.tolerance)
+        self.sensing_range = float(scenario.sensing_range)
+        self.edges = np.asarray(result.edges, dtype=np.int64).reshape(-1, 2)
+        prox = [ix for ix in scenario.control.interactions if ix.kind == "proximity"]
+        rep = [ix for ix in scenario.control.interactions if ix.kind == "repulsion"]
+        self.epsilon = float(prox[0].range) if prox else None
+        self.band = float(prox[0].band_width) if prox else None
+        self.delta = max((float(ix.range) for ix in rep), default=None)
+        self._static: dict[int, np.ndarray] = {}
+        self._atlas = atlas(self.style.font_px) if "hud" in self.show else None
+
+    # ------------------------------------------------------------ public
+
+    @property
+    def size(self) -> tuple[int, int]:
+        """(width, height) px."""
+        return self.view.width, self.view.height
+
+    def background(self, shape_index: int) -> np.ndarray:
+        """The fixed layers for target `shape_index`, (height, width, 3) uint8, cached."""
+        k = int(shape_index)
+        if k not in self._static:
+            wants_shape = bool({"boundary", "heatmap"} & self.show)
+            shape = self.shapes[k] if wants_shape else None
+            self._static[k] = static_layer(self.view, self.result.scenario, shape, self.show, self.style)
+        return self._static[k]
+
+    def render(self, index: int) -> np.ndarray:
+        """Draw saved frame `index` of the result.
+
+        Returns:
+            (height, width, 3) uint8, y up on screen. The buffer is reused by the next call:
+            copy it to keep it.
+        """
+        k = int(index)
+        si = int(self.shape_index[k])
+        self.canvas.reset(self.background(si))
+        pos = np.asarray(self.positions[k], dtype=float)
+        alive = self.alive[k] & np.isfinite(pos).all(axis=1)
+        shape = self.shapes[si]
+        dist = np.full(self.n, np.nan)
+        if alive.any():
+            dist[alive] = boundary_distance(shape, pos[alive])
+        if "trails" in self.show and self.trails > 0:
+            self._draw_trails(k)
+        if "edges" in self.show:
+            self._draw_edges(pos, alive)
+        px = self.view.to_pixel(pos[alive])
+        if "sensing" in self.show and self.sensing_range > 0:
+            s = self.style
+            self.canvas.rings(
+                px, self.sensing_range * self.view.scale, s.sensing_width, s.sensing, s.sensing_alpha
+            )
+        if "robots" in self.show:
+            self._draw_robots(px, np.flatnonzero(alive), dist[alive])
+        if "hud" in self.show:
+            self._draw_hud(k, si, alive, dist)
+        return self.canvas.rgb
+
+    def iter_frames(self, indices: Iterable[int]) -> Iterator[np.ndarray]:
+        """Yield `render(i)` for each saved-frame index (the same reused buffer each time)."""
+        for i in indices:
+            yield self.render(i)
+
+    # ------------------------------------------------------------ layers
+
+    def _robot_colours(self, ids: np.ndarray, dist: np.ndarray) -> np.ndarray:
+        if self.color_by == "robot":
+            return self.palette[ids]
+        s = self.style
+        on = np.asarray(s.on_boundary, dtype=np.float32)
+        off = np.asarray(s.off_boundary, dtype=np.float32)
+        return np.where((dist <= self.tolerance)[:, None], on, off)
+
+    def _draw_robots(self, px: np.ndarray, ids: np.ndarray, dist: np.ndarray) -> None:
+        s = self.style
+        r_px = np.maximum(self.radii[ids] * self.view.scale, s.min_robot_radius)
+        fill = self._robot_colours(ids, dist)
+        outlined = float(np.median(r_px)) >= 2.5 if r_px.size else False
+        self.canvas.discs(
+            px,
+            r_px,
+            fill,
+            outline=fill * 0.55 if outlined else None,
+            outline_width=s.outline_width if outlined else 0.0,
+        )
+
+    def _draw_trails(self, k: int) -> None:
+        t = self.times
+        j0 = int(np.searchsorted(t, t[k] - self.trails - 1e-9, side="left"))
+        if k - j0 < 1:
+            return
+        idx = np.arange(j0, k + 1)
+        if idx.size > _MAX_TRAIL_POINTS:
+            idx = np.unique(np.rint(np.linspace(j0, k, _MAX_TRAIL_POINTS)).astype(np.int64))
+        pts = self.view.to_pixel(np.asarray(self.positions[idx], dtype=float))  # (L, N, 2)
+        a = pts[:-1].reshape(-1, 2)
+        b = pts[1:].reshape(-1, 2)
+        age = t[k] - t[idx[1:]]  # (L-1,) s, at the newer end of each segment
+        fade = np.clip(1.0 - age / self.trails, 0.0, 1.0) * self.style.trail_alpha
+        alpha = np.repeat(fade, self.n)
+        if self.color_by == "robot":
+            colour = np.tile(self.palette, (len(idx) - 1, 1))
+        else:
+            colour = np.asarray(self.style.trail, dtype=np.float32)
+        self.canvas.segments(a, b, self.style.trail_width, colour, alpha)
+
+    def _draw_edges(self, pos: np.ndarray, alive: np.ndarray) -> None:
+        s = self.style
+        if len(self.edges):
+            e = self.edges[alive[self.edges[:, 0]] & alive[self.edges[:, 1]]]
+            if not len(e):
+                return
+            a, b = pos[e[:, 0]], pos[e[:, 1]]
+            colour = np.broadcast_to(np.asarray(s.edge, dtype=np.float32), (len(e), 3))
+            if self.epsilon is not None:
+                # Grey while the barrier is idle, reddening through the band ε - ε' <= r < ε.
+                r = np.hypot(*(b - a).T)
+                w = np.clip((r - (self.epsilon - self.band)) / self.band, 0.0, 1.0)[:, None]
+                hot = np.asarray(s.edge_stretched, dtype=np.float32)
+                colour = colour + (hot - colour) * w.astype(np.float32)
+        elif self.delta is not None:
+            from scipy.spatial import cKDTree
+
+            ids = np.flatnonzero(alive)
+            if ids.size < 2:
+                return
+            pairs = cKDTree(pos[ids]).query_pairs(self.delta, output_type="ndarray")
+            if not len(pairs):
+                return
+            a, b = pos[ids[pairs[:, 0]]], pos[ids[pairs[:, 1]]]
+            colour = np.asarray(s.edge, dtype=np.float32)
+        else:
+            return
+        self.canvas.segments(
+            self.view.to_pixel(a), self.view.to_pixel(b), s.edge_width, colour, s.edge_alpha
+        )
+
+    def _draw_hud(self, k: int, si: int, alive: np.ndarray, dist: np.ndarray) -> None:
+        s = self.style
+        res = self.result
+        n_alive = int(alive.sum())
+        d = dist[alive]
+        series = res.series or {}
+
+        def pick(name: str, fallback: float) -> float:
+            v = series.get(name)
+            return float(v[k]) if v is not None and len(v) > k else fallback
+
+        shape = self.shapes[si]
+        phi = pick("phi_S", float(np.sum(shape.value(np.asarray(self.positions[k])[alive]) ** 2)))
+        emax = pick("boundary_error_max", float(d.max()) if d.size else float("nan"))
+        emean = pick("boundary_error_mean", float(d.mean()) if d.size else float("nan"))
+        on = int(np.sum(d <= self.tolerance))
+        n_text = f"{n_alive}" if n_alive == self.n else f"{n_alive}/{self.n}"
+        lines = [
+            f"t = {self.times[k]:.2f} s   N = {n_text}",
+            f"φ_S = {phi:.3g}",
+            f"∂S error max {emax:.3g} m, mean {emean:.3g} m",
+        ]
+        if self.color_by == "state":
+            lines.append(f"  on ∂S {on}    off {n_alive - on}")
+        n_shapes = len(res.scenario.schedule) + 1
+        if n_shapes > 1:
+            lines.append(f"target {si + 1}/{n_shapes}")
+        glyphs = self._atlas
+        pad = max(3, glyphs.cell_h // 4)
+        masks = [glyphs.render(line) for line in lines]
+        w = max(m.shape[1] for m in masks) + 2 * pad
+        h = glyphs.cell_h * len(masks) + 2 * pad
+        self.canvas.rect(0, 0, w, h, s.hud_panel, 0.82)
+        for row, m in enumerate(masks):
+            self.canvas.mask(m, pad, pad + row * glyphs.cell_h, s.hud_text)
+        if self.color_by == "state":
+            # Colour keys in the blank cells before "on" and "off".
+            row = len(lines) - 1 - (n_shapes > 1)
+            key_line = lines[row]
+            cy = pad + (row + 0.55) * glyphs.cell_h
+            cw = glyphs.cell_w
+            xs = [pad + (key_line.index("on") - 1.0) * cw, pad + (key_line.index("off") - 1.0) * cw]
+            centres = np.array([[xs[0], cy], [xs[1], cy]])
+            cols = np.array([s.on_boundary, s.off_boundary], dtype=np.float32)
+            self.canvas.discs(centres, np.full(2, 0.3 * glyphs.cell_h), cols)

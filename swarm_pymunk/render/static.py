@@ -1,0 +1,173 @@
+"""The parts of a frame that do not move, drawn once per target with matplotlib Agg.
+
+Background, shape-function heat map, arena walls, obstacles and the target's zero
+isocontour change only on a schedule switch, so they are drawn by matplotlib (good
+anti-aliasing for filled polygons) into an RGB array that every frame starts from. The axes
+fill the figure exactly, so world-to-pixel is the same map as `View.to_pixel`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from swarm_pymunk.render.style import Style
+from swarm_pymunk.render.view import View
+from swarm_pymunk.shapes.base import Shape
+
+_DPI = 100.0
+
+
+def close_polyline(line: np.ndarray) -> np.ndarray:
+    """Append the first point when a sampled loop stops one step short of it.
+
+    Analytic boundaries are sampled without repeating the first point; contoured ones
+    that end at the grid edge are open and stay so.
+    """
+    line = np.asarray(line, dtype=float)
+    if len(line) < 3:
+        return line
+    steps = np.hypot(*np.diff(line, axis=0).T)
+    gap = float(np.hypot(*(line[-1] - line[0])))
+    if 0.0 < gap <= 3.0 * float(np.median(steps)):
+        return np.vstack([line, line[:1]])
+    return line
+
+
+def boundary_lines(shape: Shape, resolution: int = 720) -> list[np.ndarray]:
+    """The zero set of `shape` as polylines (M, 2), metres, loops closed."""
+    return [close_polyline(line) for line in shape.boundary(resolution)]
+
+
+def heat_values(shape: Shape, view: View, step_px: int = 4) -> np.ndarray:
+    """|s| on a grid over the view, (rows, cols), every `step_px` pixels, row 0 at the top."""
+    cols = max(2, view.width // step_px)
+    rows = max(2, view.height // step_px)
+    xs = np.linspace(view.x0, view.x1, cols)
+    ys = np.linspace(view.y1, view.y0, rows)
+    gx, gy = np.meshgrid(xs, ys)
+    s = shape.value(np.column_stack([gx.ravel(), gy.ravel()]))
+    return np.abs(np.asarray(s, dtype=float)).reshape(rows, cols)
+
+
+def static_layer(
+    view: View,
+    scenario,  # noqa: ANN001 - Scenario
+    shape: Shape | None,
+    show: frozenset[str],
+    style: Style,
+) -> np.ndarray:
+    """Draw the fixed layers of a frame for one target.
+
+    Args:
+        view: the frame's framing.
+        scenario: gives obstacles and arena.
+        shape: the active target, or None for no boundary/heat map.
+        show: layer names; this draws 'heatmap', 'obstacles' (with the arena walls) and
+            'boundary'.
+        style: colours and line widths.
+
+    Returns:
+        (height, width, 3) uint8.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(view.width / _DPI, view.height / _DPI), dpi=_DPI)
+    fig.patch.set_facecolor(np.asarray(style.background) / 255.0)
+    canvas = FigureCanvasAgg(fig)
+    ax = fig.add_axes((0.0, 0.0, 1.0, 1.0))
+    ax.set_axis_off()
+    ax.set_xlim(view.x0, view.x1)
+    ax.set_ylim(view.y0, view.y1)
+    pt = 72.0 / _DPI  # points per pixel
+
+    if shape is not None and "heatmap" in show:
+        values = heat_values(shape, view)
+        top = float(np.percentile(values, 98)) or 1.0
+        ax.imshow(
+            np.sqrt(np.clip(values / top, 0.0, 1.0)),
+            extent=(view.x0, view.x1, view.y0, view.y1),
+            origin="upper",
+            cmap=style.heatmap_cmap,
+            alpha=style.heatmap_alpha,
+            interpolation="bilinear",
+            aspect="auto",
+            zorder=0,
+        )
+    if "obstacles" in show:
+        _draw_arena(ax, scenario, style)
+        for obstacle in scenario.obstacles:
+            _draw_obstacle(ax, obstacle, style, view.scale * pt)
+    if shape is not None and "boundary" in show:
+        for line in boundary_lines(shape):
+            ax.plot(
+                line[:, 0],
+                line[:, 1],
+                color=np.asarray(style.boundary) / 255.0,
+                lw=style.boundary_width * pt,
+                solid_joinstyle="round",
+                zorder=3,
+            )
+    canvas.draw()
+    rgba = np.asarray(canvas.buffer_rgba())
+    if rgba.shape[:2] != (view.height, view.width):  # float figure sizes can round by 1 px
+        out = np.empty((view.height, view.width, 3), dtype=np.uint8)
+        out[:] = style.background
+        h, w = min(rgba.shape[0], view.height), min(rgba.shape[1], view.width)
+        out[:h, :w] = rgba[:h, :w, :3]
+        return out
+    return np.ascontiguousarray(rgba[..., :3])
+
+
+def _draw_arena(ax, scenario, style: Style) -> None:  # noqa: ANN001 - Axes, Scenario
+    from matplotlib.patches import Rectangle
+
+    arena = scenario.arena
+    if arena is None:
+        return
+    x0, y0, x1, y1 = arena.box
+    t = arena.thickness
+    face = np.asarray(style.wall) / 255.0
+    for rx, ry, rw, rh in (
+        (x0 - t, y0 - t, x1 - x0 + 2 * t, t),
+        (x0 - t, y1, x1 - x0 + 2 * t, t),
+        (x0 - t, y0, t, y1 - y0),
+        (x1, y0, t, y1 - y0),
+    ):
+        ax.add_patch(Rectangle((rx, ry), rw, rh, facecolor=face, edgecolor="none", zorder=2))
+
+
+def _draw_obstacle(ax, obstacle, style: Style, pt_per_m: float) -> None:  # noqa: ANN001
+    from matplotlib.patches import Circle, Polygon
+
+    face = np.asarray(style.obstacle) / 255.0
+    edge = np.asarray(style.obstacle_edge) / 255.0
+    kw = dict(facecolor=face, edgecolor=edge, lw=1.0, zorder=2)
+    match obstacle.kind:
+        case "box":
+            cx, cy = obstacle.center
+            w, h = obstacle.size
+            c, s = math.cos(obstacle.angle), math.sin(obstacle.angle)
+            corners = np.array([[-w, -h], [w, -h], [w, h], [-w, h]]) * 0.5
+            rot = corners @ np.array([[c, s], [-s, c]])
+            ax.add_patch(Polygon(rot + (cx, cy), closed=True, **kw))
+        case "circle":
+            ax.add_patch(Circle(obstacle.center, obstacle.radius, **kw))
+        case "segment":
+            (ax_, ay), (bx, by) = obstacle.a, obstacle.b
+            ax.plot(
+                [ax_, bx],
+                [ay, by],
+                color=face,
+                lw=max(2.0 * obstacle.radius * pt_per_m, 0.75),
+                solid_capstyle="round",
+                zorder=2,
+            )
+        case _:
+            from scipy.spatial import ConvexHull
+
+            pts = np.asarray(obstacle.points, dtype=float)
+            hull = pts[ConvexHull(pts).vertices]  # pymunk uses the convex hull too
+            ax.add_patch(Polygon(hull, closed=True, **kw))

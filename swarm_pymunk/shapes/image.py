@@ -1,0 +1,81 @@
+"""Outlines of a black-and-white mask image: dark pixels are inside the shape.
+
+The image is read with imageio (PNG, JPEG, BMP, ...), turned to grey in 0..1 (alpha:
+transparent counts as white), padded with one white pixel so every contour closes, and
+contoured at `threshold` with contourpy (sub-pixel accurate on anti-aliased edges).
+Coordinates are pixel units, x to the right, y up (row 0 is the top of the image).
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from swarm_pymunk.shapes.outline import ShapeInputError, polyline_length
+
+
+def read_grey(path: str) -> np.ndarray:
+    """The image at `path` as (H, W) float64 grey levels in 0..1 (0 black).
+
+    Raises:
+        ShapeInputError("path", ...): missing or unreadable file.
+    """
+    import imageio.v3 as iio
+
+    if not os.path.isfile(path):
+        raise ShapeInputError("path", f"image file not found: {path}")
+    try:
+        img = np.asarray(iio.imread(path))
+    except Exception as exc:  # noqa: BLE001 - imageio raises many types for bad files
+        raise ShapeInputError("path", f"cannot read image {path}: {exc}") from None
+    if img.dtype.kind in "ui":
+        img = img.astype(float) / float(np.iinfo(img.dtype).max)
+    elif img.dtype.kind == "b":
+        img = img.astype(float)
+    elif img.dtype.kind != "f":
+        raise ShapeInputError("path", f"unsupported pixel type {img.dtype} in {path}")
+    if img.ndim == 3 and img.shape[2] in (2, 4):
+        alpha = img[..., -1]
+        colour = img[..., :-1].mean(axis=2)
+        img = alpha * colour + (1.0 - alpha)
+    elif img.ndim == 3:
+        img = img[..., :3].mean(axis=2)
+    if img.ndim != 2:
+        raise ShapeInputError("path", f"expected a 2-D image, got an array of shape {img.shape}")
+    return np.clip(img, 0.0, 1.0)
+
+
+def mask_contours(
+    grey: np.ndarray, threshold: float, min_length: float = 0.0
+) -> tuple[list[np.ndarray], int]:
+    """Closed contours of grey < threshold in pixel units, y up; and how many were dropped.
+
+    Contours shorter than `min_length` pixels (specks) are dropped.
+
+    Raises:
+        ShapeInputError("path", ...): no pixel is darker than the threshold.
+    """
+    import contourpy
+
+    if not np.any(grey < threshold):
+        raise ShapeInputError(
+            "path", f"no pixel is darker than threshold {threshold}: the mask is empty"
+        )
+    padded = np.pad(grey, 1, constant_values=1.0)
+    h, w = padded.shape
+    x = np.arange(w, dtype=float) - 1.0
+    y = (grey.shape[0] - 1) - (np.arange(h, dtype=float) - 1.0)  # row 0 at the top
+    gen = contourpy.contour_generator(x, y, padded, line_type=contourpy.LineType.Separate)
+    contours, dropped = [], 0
+    for line in gen.lines(threshold):
+        pts = np.asarray(line, dtype=float)
+        if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+            pts = pts[:-1]
+        if len(pts) < 3 or polyline_length(pts) < min_length:
+            dropped += 1
+            continue
+        contours.append(pts)
+    if not contours:
+        raise ShapeInputError("path", "the mask has only specks smaller than the point spacing")
+    return contours, dropped

@@ -1,0 +1,97 @@
+"""Glyph outlines of a string, from matplotlib's font machinery (a font tool, not plotting).
+
+matplotlib is imported inside the functions, so importing this module costs nothing.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from swarm_pymunk.shapes.outline import ShapeInputError
+
+GENERIC_FAMILIES = ("sans-serif", "serif", "monospace", "cursive", "fantasy")
+_SAMPLES_PER_CURVE = 24  # points per Bézier segment (a glyph's quadratic arcs are short)
+
+
+def font_file(font: str) -> str:
+    """The font file for a family name, a generic family, or a .ttf/.otf path.
+
+    matplotlib's findfont falls back to DejaVu Sans silently; this refuses a family
+    whose file does not carry the requested family name.
+
+    Raises:
+        ShapeInputError("font", ...): no such font.
+    """
+    from matplotlib import font_manager
+
+    if font.lower().endswith((".ttf", ".otf", ".ttc")):
+        if not os.path.isfile(font):
+            raise ShapeInputError("font", f"font file {font!r} not found")
+        return font
+    prop = font_manager.FontProperties(family=[font])
+    try:
+        path = font_manager.findfont(prop, fallback_to_default=False)
+    except ValueError:
+        path = None
+    if path is not None and font.lower() not in GENERIC_FAMILIES:
+        found = font_manager.get_font(path).family_name
+        if found.lower() != font.lower():
+            path = None
+    if path is None:
+        names = sorted({f.name for f in font_manager.fontManager.ttflist})
+        shown = ", ".join(names[:8]) + (", ..." if len(names) > 8 else "")
+        raise ShapeInputError("font", f"font {font!r} not found (installed: {shown})")
+    return path
+
+
+def text_contours(text: str, font: str = "DejaVu Sans") -> list[np.ndarray]:
+    """Closed outline curves of `text` at font size 1 (units of the em), y up.
+
+    Every contour of every glyph, holes included (P, A, R), as (M, 2) float64 polylines
+    with the Bézier arcs sampled finely; no closing point repeated.
+
+    Raises:
+        ShapeInputError("font", ...): unknown font.
+        ShapeInputError("text", ...): nothing visible to draw.
+    """
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.path import Path
+    from matplotlib.textpath import TextPath
+
+    if not text.strip():
+        raise ShapeInputError("text", f"expected visible characters, got {text!r}")
+    prop = FontProperties(fname=font_file(font))
+    path = TextPath((0.0, 0.0), text, size=1.0, prop=prop)
+    contours: list[np.ndarray] = []
+    current: list[np.ndarray] = []
+    t = np.linspace(0.0, 1.0, _SAMPLES_PER_CURVE + 1)[1:]
+    for segment, code in path.iter_bezier():
+        if code == Path.MOVETO:
+            _flush(current, contours)
+            current = [segment.control_points[:1]]
+        elif code == Path.CLOSEPOLY:
+            _flush(current, contours)
+            current = []
+        elif code == Path.LINETO:
+            current.append(segment.control_points[1:])
+        else:  # CURVE3 / CURVE4
+            current.append(segment(t))
+    _flush(current, contours)
+    if not contours:
+        raise ShapeInputError("text", f"no glyph outlines for {text!r} in font {font!r}")
+    return contours
+
+
+def _flush(parts: list[np.ndarray], out: list[np.ndarray]) -> None:
+    if not parts:
+        return
+    pts = np.concatenate(parts)
+    keep = np.ones(len(pts), dtype=bool)
+    keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
+    pts = pts[keep]
+    if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+        pts = pts[:-1]
+    if len(pts) >= 3:
+        out.append(pts)

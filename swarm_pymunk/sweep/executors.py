@@ -1,0 +1,127 @@
+"""Where runs execute: a local process pool or a dask cluster, both as `concurrent.futures.Executor`.
+
+    scheduler=None           ProcessPoolExecutor(workers), 'spawn' context
+    scheduler="local"        distributed.LocalCluster(n_workers=workers, threads_per_worker=1)
+    scheduler="tcp://h:8786" distributed.Client(address) of a running scheduler
+
+dask is the optional extra `cluster` and is imported only when a scheduler is asked for.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from concurrent.futures import Executor, ProcessPoolExecutor
+from typing import Any
+
+__all__ = ["ExecutorHandle", "SweepRuntimeError", "open_executor"]
+
+
+class SweepRuntimeError(RuntimeError):
+    """The sweep itself cannot go on (no scheduler, missing extra, store not writable)."""
+
+
+class ExecutorHandle:
+    """An Executor plus what the runner needs to drive it: capacity and restart.
+
+    Attributes:
+        executor: the concurrent.futures.Executor runs are submitted to.
+        kind: 'process' or 'dask'.
+        description: for the log line, e.g. '2 local processes'.
+    """
+
+    def __init__(self, workers: int | None = None, scheduler: str | None = None):
+        if workers is not None and workers < 1:
+            raise SweepRuntimeError(f"--workers: expected a positive integer, got {workers}")
+        self._workers = workers or os.cpu_count() or 1
+        self._scheduler = scheduler
+        self._client: Any = None
+        self._cluster: Any = None
+        self._threads = 0
+        self._threads_at = 0.0
+        if scheduler is None:
+            self.kind = "process"
+            self.executor: Executor = self._pool()
+            self.description = f"{self._workers} local process{'es' if self._workers > 1 else ''}"
+        else:
+            self.kind = "dask"
+            self.executor = self._dask(scheduler)
+
+    def _pool(self) -> ProcessPoolExecutor:
+        # spawn: a fresh interpreter per worker, no inherited locks or threads (dask's default too).
+        return ProcessPoolExecutor(max_workers=self._workers, mp_context=multiprocessing.get_context("spawn"))
+
+    def _dask(self, scheduler: str) -> Executor:
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError:
+            raise SweepRuntimeError(
+                "--scheduler needs dask.distributed: install the 'cluster' extra "
+                "(pip install 'swarm_pymunk[cluster]')"
+            ) from None
+        if scheduler == "local":
+            try:
+                self._cluster = LocalCluster(
+                    n_workers=self._workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    host="127.0.0.1",
+                    dashboard_address=None,
+                )
+                self._client = Client(self._cluster)
+            except Exception as exc:
+                self.close()
+                raise SweepRuntimeError(f"cannot start a local dask cluster: {exc}") from exc
+            self.description = f"a local dask cluster of {self._workers} workers"
+        else:
+            try:
+                self._client = Client(scheduler, timeout="20s")
+            except Exception as exc:
+                raise SweepRuntimeError(f"cannot connect to the dask scheduler at {scheduler}: {exc}") from exc
+            n = self._nthreads()
+            self.description = f"the dask scheduler at {scheduler} ({n} worker threads now)"
+        return self._client.get_executor()
+
+    def _nthreads(self) -> int:
+        now = time.monotonic()
+        if now - self._threads_at > 5.0:
+            try:
+                self._threads = sum(self._client.nthreads().values())
+            except Exception:  # a flaky scheduler connection only affects the queue depth
+                pass
+            self._threads_at = now
+        return self._threads
+
+    def capacity(self) -> int:
+        """How many runs to keep submitted at once (bounded, so a kill loses few runs)."""
+        if self.kind == "process":
+            return 2 * self._workers
+        # An adaptive cluster may have no workers yet: keep a few queued on the scheduler.
+        return max(2 * self._nthreads(), 4)
+
+    def restart(self) -> None:
+        """Replace a broken process pool (a worker died) with a fresh one."""
+        if self.kind != "process":
+            return
+        self.executor.shutdown(wait=False, cancel_futures=True)
+        self.executor = self._pool()
+
+    def close(self, cancel: bool = False) -> None:
+        """Shut the executor down (cancelling queued runs when `cancel`) and any cluster."""
+        executor = getattr(self, "executor", None)
+        if isinstance(executor, ProcessPoolExecutor):
+            executor.shutdown(wait=not cancel, cancel_futures=cancel)
+        elif executor is not None:
+            executor.shutdown(wait=not cancel)  # dask's ClientExecutor: wait=False cancels
+        if self._client is not None:
+            self._client.close()
+            self._client = None
+        if self._cluster is not None:
+            self._cluster.close()
+            self._cluster = None
+
+
+def open_executor(workers: int | None = None, scheduler: str | None = None) -> ExecutorHandle:
+    """An ExecutorHandle for `workers` local processes or the dask `scheduler` ('local' or an address)."""
+    return ExecutorHandle(workers, scheduler)

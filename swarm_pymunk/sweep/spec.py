@@ -1,0 +1,418 @@
+"""The sweep file: which scenario, which parameters, how many seeds, what counts as success.
+
+    base: ../paper/fig4e-star-both.yaml        # relative to this file
+    parameters:
+      robots.mass: [0.25, 1.0, 4.0]            # a list,
+      robots.friction: {linspace: [0, 1.5, 4]}  # or numpy-style linspace / logspace (decades)
+    seeds: 3                                   # seeds 0, 1, 2 (or a list)
+    duration: 10
+    success: {boundary_error_max: {max: 0.2}, min_separation: {min: 0.5}}
+
+Every block is a frozen pydantic model with unknown keys rejected; errors are one-line
+`SweepError`s (a `ScenarioError`) naming the key path and the file's line.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import os
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import Field, ValidationError, field_validator, model_validator
+from pydantic_core import PydanticCustomError
+
+from swarm_pymunk.scenario import ScenarioError
+from swarm_pymunk.schema.common import FiniteFloat, Model, NonNegativeInt, PositiveFloat, PositiveInt
+
+__all__ = [
+    "FINAL_METRICS",
+    "Linspace",
+    "Logspace",
+    "Sample",
+    "SweepError",
+    "SweepSpec",
+    "Threshold",
+    "load_sweep",
+]
+
+FINAL_METRICS = (
+    "boundary_error_mean",
+    "boundary_error_max",
+    "on_boundary_fraction",
+    "min_separation",
+    "spacing_cv",
+    "max_edge_length",
+    "edges_kept",
+    "energy_final",
+    "energy_increase_max",
+    "converged_time",
+    "contacts",
+    "wall_time",
+)
+"""Final metrics of DESIGN.md §4, in table order; `success` thresholds may name these."""
+
+RESERVED_KEYS = ("seed",)
+"""Scenario keys a sweep may not sweep directly (`seed` comes from `seeds:`)."""
+
+
+class SweepError(ScenarioError):
+    """A sweep file is invalid; `str()` is one line `path (line N): message`."""
+
+
+class Linspace(Model):
+    """`{linspace: [start, stop, n]}`: n evenly spaced values, both ends included."""
+
+    linspace: tuple[FiniteFloat, FiniteFloat, PositiveInt]
+
+
+class Logspace(Model):
+    """`{logspace: [a, b, n]}`: n values from 10**a to 10**b, evenly spaced in log (numpy's)."""
+
+    logspace: tuple[FiniteFloat, FiniteFloat, PositiveInt]
+
+
+ParameterValues = list[Any] | Linspace | Logspace
+
+
+class Sample(Model):
+    """Sampled (not gridded) parameters: `n` points in the box `ranges`, from `seed`."""
+
+    method: Literal["random", "latin"] = Field(
+        description="random: independent uniform draws; latin: a Latin hypercube "
+        "(one sample per stratum of each range)."
+    )
+    n: PositiveInt = Field(description="Number of sampled points.")
+    ranges: dict[str, tuple[FiniteFloat, FiniteFloat]] = Field(
+        description="Dotted scenario key -> [low, high]."
+    )
+    log: list[str] = Field(
+        default_factory=list,
+        description="Keys of `ranges` sampled uniformly in log10 (low and high > 0).",
+    )
+    seed: NonNegativeInt = Field(0, description="Seed of the sampler (not of the runs).")
+
+    @model_validator(mode="after")
+    def _check(self) -> Sample:
+        if not self.ranges:
+            raise _error("ranges", "expected at least one key: [low, high]")
+        for key, (lo, hi) in self.ranges.items():
+            if not lo < hi:
+                raise _error(f"ranges.{key}", f"expected [low, high] with low < high, got [{lo}, {hi}]")
+        for key in self.log:
+            if key not in self.ranges:
+                raise _error("log", f"{key!r} is not a key of sample.ranges")
+            if self.ranges[key][0] <= 0:
+                raise _error(f"ranges.{key}", "log sampling needs low > 0")
+        return self
+
+
+class Threshold(Model):
+    """Bounds on one final metric; both inclusive. A missing or NaN metric fails."""
+
+    min: FiniteFloat | None = Field(None, description="Success needs metric >= min.")
+    max: FiniteFloat | None = Field(None, description="Success needs metric <= max.")
+
+    @model_validator(mode="after")
+    def _check(self) -> Threshold:
+        if self.min is None and self.max is None:
+            raise _error("", "expected 'min' and/or 'max'")
+        if self.min is not None and self.max is not None and self.min > self.max:
+            raise _error("", f"expected min <= max, got min {self.min} > max {self.max}")
+        return self
+
+    def passes(self, value: Any) -> bool:
+        """True when `value` is a finite number within the bounds."""
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+            return False
+        if self.min is not None and value < self.min:
+            return False
+        return not (self.max is not None and value > self.max)
+
+
+class SweepSpec(Model):
+    """A robustness sweep over one base scenario (the `swarm-pymunk sweep` file)."""
+
+    base: str = Field(description="Base scenario file (relative to the sweep file).")
+    parameters: dict[str, ParameterValues] = Field(
+        default_factory=dict,
+        description="Gridded parameters: dotted scenario key -> list | {linspace} | {logspace}. "
+        "The runs are the Cartesian product. `control.substeps: [1, 2, 4]` is accepted too and "
+        "sets control.period to that many physics.dt.",
+    )
+    sample: Sample | None = Field(None, description="Sampled parameters (crossed with the grid).")
+    seeds: PositiveInt | list[NonNegativeInt] | None = Field(
+        None, description="A count n (seeds 0..n-1) or a list; default: the base scenario's seed."
+    )
+    duration: PositiveFloat | None = Field(None, description="Overrides the base duration, s.")
+    overrides: dict[str, Any] = Field(
+        default_factory=dict, description="Fixed dotted-key overrides applied to every run."
+    )
+    success: dict[str, Threshold] | None = Field(
+        None,
+        description="Thresholds on final metrics; a run succeeds when it completed and all "
+        "hold. Default: completed and boundary_error_max < the scenario's metrics.tolerance.",
+    )
+    invalid: Literal["error", "record", "skip"] = Field(
+        "error",
+        description="A parameter combination the scenario rejects (e.g. control.period not a "
+        "multiple of physics.dt): error (refuse the sweep), record (a row with status "
+        "'invalid'), skip (leave it out).",
+    )
+    keep: Literal["metrics", "trajectories"] = Field(
+        "metrics", description="trajectories: also save each run's result dir in runs/<run_id>/."
+    )
+    videos: Literal["none", "best", "worst", "all"] = Field(
+        "none", description="Render videos of the best/worst run, or of every run."
+    )
+
+    @field_validator("parameters", mode="before")
+    @classmethod
+    def _parameters(cls, value: Any) -> Any:
+        if not isinstance(value, dict):
+            return value  # pydantic reports the type
+        for key, values in value.items():
+            _check_parameter(str(key), values)
+        return value
+
+    @field_validator("seeds", mode="before")
+    @classmethod
+    def _seeds(cls, value: Any) -> Any:
+        if isinstance(value, list):
+            if not value:
+                raise _error("", "expected a count or a non-empty list of seeds")
+            if len(set(map(repr, value))) != len(value):
+                raise _error("", f"duplicate seeds in {value}")
+        elif isinstance(value, int) and not isinstance(value, bool) and value <= 0:
+            raise _error("", f"expected a positive count of seeds, got {value}")
+        return value
+
+    @field_validator("success", mode="before")
+    @classmethod
+    def _success(cls, value: Any) -> Any:
+        if isinstance(value, dict):
+            for key in value:
+                if key not in FINAL_METRICS:
+                    close = difflib.get_close_matches(str(key), FINAL_METRICS, n=1, cutoff=0.5)
+                    hint = f"; did you mean '{close[0]}'?" if close else (
+                        f"; expected one of {', '.join(FINAL_METRICS)}"
+                    )
+                    raise _error(str(key), f"unknown metric{hint}")
+        return value
+
+    @model_validator(mode="after")
+    def _disjoint(self) -> SweepSpec:
+        sampled = set(self.sample.ranges) if self.sample else set()
+        for key in self.parameters:
+            if key in sampled:
+                raise _error(f"parameters.{key}", "also in sample.ranges: sweep a key one way")
+        for key in list(self.parameters) + sorted(sampled) + list(self.overrides):
+            if key in RESERVED_KEYS:
+                where = "sample.ranges" if key in sampled else (
+                    "parameters" if key in self.parameters else "overrides"
+                )
+                raise _error(f"{where}.{key}", "the run seed comes from 'seeds:'")
+        for key in self.overrides:
+            if key in self.parameters or key in sampled:
+                raise _error(f"overrides.{key}", "also swept: a key is either fixed or swept")
+        if self.duration is not None and (
+            "duration" in self.parameters or "duration" in sampled or "duration" in self.overrides
+        ):
+            raise _error("duration", "given both here and as a swept or fixed key")
+        return self
+
+    @property
+    def seed_list(self) -> list[int] | None:
+        """The run seeds, or None for the base scenario's own seed."""
+        if self.seeds is None:
+            return None
+        return list(range(self.seeds)) if isinstance(self.seeds, int) else list(self.seeds)
+
+    @property
+    def swept_keys(self) -> list[str]:
+        """Swept keys in table order: gridded, then sampled."""
+        return list(self.parameters) + (list(self.sample.ranges) if self.sample else [])
+
+
+def _error(path: str, message: str) -> PydanticCustomError:
+    """A validator error that carries its key path (relative to the validated field)."""
+    return PydanticCustomError("sweep", "{message}", {"message": message, "path": path})
+
+
+def _check_parameter(key: str, values: Any) -> None:
+    if isinstance(values, list):
+        if not values:
+            raise _error(key, "expected a non-empty list of values")
+        seen: set[str] = set()
+        for v in values:
+            text = yaml.safe_dump(v)
+            if text in seen:
+                raise _error(key, f"duplicate value {v!r}")
+            seen.add(text)
+        return
+    if isinstance(values, dict) and len(values) == 1 and next(iter(values)) in ("linspace", "logspace"):
+        (kind, args), = values.items()
+        if not isinstance(args, list) or len(args) != 3:
+            raise _error(f"{key}.{kind}", f"expected [start, stop, n], got {args!r}")
+        a, b, n = args
+        for name, v in (("start", a), ("stop", b)):
+            if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+                raise _error(f"{key}.{kind}", f"expected a finite number for {name}, got {v!r}")
+        if isinstance(n, bool) or not isinstance(n, int) or n <= 0:
+            raise _error(f"{key}.{kind}", f"expected a positive integer n, got {n!r}")
+        return
+    raise _error(
+        key, f"expected a list of values, {{linspace: [a, b, n]}} or {{logspace: [a, b, n]}}, got {values!r}"
+    )
+
+
+# ---------------------------------------------------------------- loading
+
+
+def load_sweep(
+    path_or_dict: str | os.PathLike[str] | dict[str, Any] | SweepSpec,
+    *,
+    base_dir: str | os.PathLike[str] | None = None,
+) -> SweepSpec:
+    """Read and validate a sweep file; `base` becomes an absolute path.
+
+    Args:
+        path_or_dict: a YAML file, or its contents as a dict.
+        base_dir: directory a relative `base` resolves against (default: the sweep file's
+            directory, or the working directory for a dict).
+
+    Raises:
+        SweepError (a ScenarioError): one line naming the key path and the file's line.
+    """
+    if isinstance(path_or_dict, SweepSpec):
+        return path_or_dict
+    lines: dict[tuple[Any, ...], int] = {}
+    source = ""
+    if isinstance(path_or_dict, dict):
+        data: Any = dict(path_or_dict)
+        root = Path(base_dir) if base_dir is not None else Path.cwd()
+    else:
+        p = Path(path_or_dict)
+        source = str(p)
+        try:
+            text = p.read_text()
+        except OSError as exc:
+            raise SweepError("", f"cannot read {p}: {exc.strerror or exc}") from None
+        data, lines = _read_yaml(text, source)
+        root = Path(base_dir) if base_dir is not None else p.resolve().parent
+    if not isinstance(data, dict):
+        raise SweepError("", f"expected a mapping at the top level, got {type(data).__name__}", 1, source)
+    for key in data:
+        if key not in SweepSpec.model_fields:
+            close = difflib.get_close_matches(str(key), list(SweepSpec.model_fields), n=1, cutoff=0.5)
+            hint = f"; did you mean '{close[0]}'?" if close else (
+                f"; valid keys: {', '.join(SweepSpec.model_fields)}"
+            )
+            raise SweepError(str(key), f"unknown key{hint}", lines.get((key,)), source)
+    if isinstance(data.get("base"), str) and not os.path.isabs(data["base"]):
+        data["base"] = str((root / data["base"]).resolve())
+    try:
+        return SweepSpec.model_validate(data)
+    except ValidationError as exc:
+        raise _convert(exc, data, lines, source) from None
+
+
+def _read_yaml(text: str, source: str) -> tuple[Any, dict[tuple[Any, ...], int]]:
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise SweepError("", f"YAML syntax error: {problem}", mark.line + 1 if mark else None, source) from None
+    if node is None:
+        raise SweepError("", "the file is empty: expected a mapping with 'base'", None, source)
+    lines: dict[tuple[Any, ...], int] = {}
+
+    def walk(n: yaml.Node, path: tuple[Any, ...]) -> None:
+        lines.setdefault(path, n.start_mark.line + 1)
+        if isinstance(n, yaml.MappingNode):
+            for k, v in n.value:
+                lines[path + (k.value,)] = k.start_mark.line + 1
+                walk(v, path + (k.value,))
+        elif isinstance(n, yaml.SequenceNode):
+            for i, v in enumerate(n.value):
+                walk(v, path + (i,))
+
+    walk(node, ())
+    return data, lines
+
+
+def line_of(lines: dict[tuple[Any, ...], int], path: tuple[Any, ...]) -> int | None:
+    """The file line of the deepest known prefix of `path`."""
+    while path:
+        if path in lines:
+            return lines[path]
+        path = path[:-1]
+    return None
+
+
+def _line_of_dotted(lines: dict[tuple[Any, ...], int], dotted: str) -> int | None:
+    """The line of the YAML key path whose dotted form is the longest prefix of `dotted`.
+
+    Swept scenario keys are single YAML keys with dots in them, so the path
+    `parameters.robots.mass` is the YAML path ('parameters', 'robots.mass').
+    """
+    by_text = {".".join(map(str, k)): n for k, n in lines.items() if k}
+    parts = dotted.split(".")
+    for end in range(len(parts), 0, -1):
+        n = by_text.get(".".join(parts[:end]))
+        if n is not None:
+            return n
+    return None
+
+
+def _nested_fields(path: list[Any]) -> list[str]:
+    """Valid keys of the block holding the last key of `path` (for did-you-mean hints)."""
+    if path[:1] == ["sample"]:
+        return list(Sample.model_fields)
+    if path[:1] == ["success"]:
+        return list(Threshold.model_fields)
+    if path[:1] == ["parameters"]:
+        return ["linspace", "logspace"]
+    return list(SweepSpec.model_fields)
+
+
+def _convert(exc: ValidationError, data: Any, lines: dict[tuple[Any, ...], int], source: str) -> SweepError:
+    """The first pydantic error as a one-line SweepError with the real key path."""
+    err = exc.errors()[0]
+    path: list[Any] = []
+    node = data
+    for part in err["loc"]:
+        if isinstance(node, dict) and part in node:
+            path.append(part)
+            node = node[part]
+        elif isinstance(node, list) and isinstance(part, int) and part < len(node):
+            path.append(part)
+            node = node[part]
+        elif err["type"] == "missing" and part == err["loc"][-1]:
+            path.append(part)
+    ctx = err.get("ctx") or {}
+    if err["type"] == "sweep":
+        message = str(ctx.get("message", err["msg"]))
+        sub = str(ctx.get("path", ""))
+        dotted = ".".join([str(p) for p in path] + ([sub] if sub else []))
+        return SweepError(dotted, message, _line_of_dotted(lines, dotted), source)
+    if err["type"] == "missing":
+        message = "required key is missing"
+    elif err["type"] == "extra_forbidden":
+        valid = _nested_fields(path)
+        close = difflib.get_close_matches(str(path[-1]), valid, n=1, cutoff=0.5) if path else []
+        message = "unknown key" + (
+            f"; did you mean '{close[0]}'?" if close else (f"; valid keys: {', '.join(valid)}" if valid else "")
+        )
+    else:
+        msg = err["msg"]
+        message = (msg[0].lower() + msg[1:]).replace("input should be", "expected")
+        if "input" in err:
+            text = repr(err["input"])
+            message += f", got {text if len(text) <= 60 else text[:57] + '...'}"
+    return SweepError(".".join(map(str, path)), message, line_of(lines, tuple(path)), source)
+

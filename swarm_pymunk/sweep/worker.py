@@ -1,0 +1,144 @@
+"""The task each worker runs: `run_one(runspec) -> row`, never raising.
+
+Top-level and picklable, so it runs the same in-process, in a process pool and on dask
+workers. Every exception becomes the row's `error`: a failing run is a row, not a crash.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import traceback
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from swarm_pymunk.sweep.expand import RunSpec
+from swarm_pymunk.sweep.spec import Threshold
+
+__all__ = ["RunOptions", "is_success", "run_one"]
+
+
+@dataclass(frozen=True, slots=True)
+class RunOptions:
+    """What a worker does besides simulating.
+
+    Attributes:
+        success: metric -> Threshold; None for the default (boundary_error_max below the
+            scenario's metrics.tolerance).
+        keep_dir: save each Result directory under keep_dir/<run_id>/ (a path the workers
+            can write: on a cluster, a shared filesystem); None to keep metrics only.
+        video_dir: render each run's video to video_dir/<run_id>/video.mp4; None for none.
+    """
+
+    success: dict[str, Threshold] | None = None
+    keep_dir: str | None = None
+    video_dir: str | None = None
+
+
+def is_success(
+    status: str, metrics: dict[str, Any], success: dict[str, Threshold] | None, tolerance: float
+) -> bool:
+    """A run succeeds when it completed and every threshold holds.
+
+    Args:
+        status: the run's status; anything but 'completed' fails.
+        metrics: final metrics of the run.
+        success: metric -> Threshold (inclusive bounds); None for the default,
+            boundary_error_max < tolerance.
+        tolerance: the scenario's metrics.tolerance, m.
+    """
+    if status != "completed":
+        return False
+    if success is None:
+        value = metrics.get("boundary_error_max")
+        return isinstance(value, int | float) and math.isfinite(value) and value < tolerance
+    return all(t.passes(metrics.get(name)) for name, t in success.items())
+
+
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split())
+    frames = traceback.extract_tb(exc.__traceback__)
+    where = f" (at {Path(frames[-1].filename).name}:{frames[-1].lineno})" if frames else ""
+    return f"{type(exc).__name__}: {text}{where}"
+
+
+def run_one(runspec: RunSpec, options: RunOptions | None = None) -> dict[str, Any]:
+    """Simulate one run and return its flat row; never raises for a failing run.
+
+    Returns:
+        run_id, seed, the swept values, the final metrics, success, wall_time (the
+        simulator's, s), task_time (this call, s), error ('' when none), status
+        ('completed' | 'interrupted' | 'failed' from the simulator, 'error' when something
+        raised, 'invalid' for a combination the scenario rejected), reason, and
+        (store-only) traceback, warnings, version.
+    """
+    from swarm_pymunk import __version__
+
+    options = options or RunOptions()
+    t0 = time.perf_counter()
+    metrics: dict[str, Any] = {}
+    status, reason, error, tb = "error", "", "", ""
+    tolerance = math.nan
+    messages: list[str] = []
+    try:
+        if runspec.invalid:
+            status, error = "invalid", runspec.error
+        elif runspec.version != __version__:
+            raise RuntimeError(
+                f"this worker has swarm_pymunk {__version__}, the sweep was expanded with "
+                f"{runspec.version}: install the same version on every worker"
+            )
+        else:
+            from swarm_pymunk import load_scenario, simulate
+
+            with warnings.catch_warnings(record=True) as got:
+                warnings.simplefilter("always")
+                scenario = load_scenario(yaml.safe_load(runspec.scenario_yaml))
+                result = simulate(scenario)
+            messages = list(dict.fromkeys(str(w.message) for w in got))
+            tolerance = scenario.metrics.tolerance
+            metrics = dict(result.metrics)
+            status, reason = result.status, result.reason
+            if status != "completed":
+                error = reason or status
+            if options.keep_dir is not None:
+                result.save(Path(options.keep_dir) / runspec.run_id)
+            if options.video_dir is not None:
+                messages += _render(result, Path(options.video_dir) / runspec.run_id / "video.mp4")
+    except Exception as exc:  # every failure of one run is that run's row
+        status, error, tb = "error", _one_line(exc), traceback.format_exc()
+        metrics = {}
+    elapsed = time.perf_counter() - t0
+    row: dict[str, Any] = {"run_id": runspec.run_id, "seed": runspec.seed, **runspec.overrides}
+    row.update(metrics)
+    wall = metrics.get("wall_time")
+    row.update(
+        success=is_success(status, metrics, options.success, tolerance),
+        wall_time=wall if isinstance(wall, int | float) else elapsed,
+        task_time=elapsed,
+        error=error,
+        status=status,
+        reason=reason,
+        traceback=tb,
+        warnings=messages,
+        version=__version__,
+    )
+    return row
+
+
+def _render(result: Any, path: Path) -> list[str]:
+    """Render a run's video; a missing or failing renderer is a warning, not a failed run."""
+    try:
+        from swarm_pymunk.render import render_video
+    except ImportError as exc:
+        return [f"video not rendered: {exc}"]
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        render_video(result, path)
+    except Exception as exc:  # a broken video must not fail a finished run
+        return [f"video not rendered: {_one_line(exc)}"]
+    return []

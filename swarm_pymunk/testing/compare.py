@@ -1,0 +1,364 @@
+"""Compare final formations and assert on them, with messages that name the robots.
+
+    diff = compare_formations(result_a, result_b)      # permutation-invariant
+    assert diff.within(1e-3), diff.summary()
+    assert_formation(result, boundary_error_max=0.05, min_separation=0.6)
+
+Robots are interchangeable, so two formations are compared through an optimal assignment
+between their points, not index by index. Positions are metres, y up.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+from scipy.spatial import cKDTree
+from scipy.spatial.distance import directed_hausdorff
+
+if TYPE_CHECKING:
+    from swarm_pymunk.result import Result
+    from swarm_pymunk.shapes.base import Shape
+
+__all__ = [
+    "FormationDiff",
+    "Pair",
+    "assert_formation",
+    "compare_formations",
+    "final_boundary_distance",
+    "formation_points",
+]
+
+WORST = 5
+"""How many worst pairs / robots a diff or an assertion message lists."""
+
+
+@dataclass(frozen=True, slots=True)
+class Pair:
+    """One assigned pair: point `i` of the first formation, `j` of the second, `distance` m."""
+
+    i: int
+    j: int
+    distance: float
+    a: tuple[float, float]
+    b: tuple[float, float]
+
+    def __str__(self) -> str:
+        return (
+            f"a[{self.i}] ({self.a[0]:.6g}, {self.a[1]:.6g}) -> "
+            f"b[{self.j}] ({self.b[0]:.6g}, {self.b[1]:.6g}): {self.distance:.3g} m"
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class FormationDiff:
+    """How far two point formations are apart, up to relabelling of the robots.
+
+    Attributes:
+        n_a: points in the first formation.
+        n_b: points in the second formation.
+        count_mismatch: n_a - n_b (0 when the counts agree).
+        assignment: (k, 2) int64, k = min(n_a, n_b): rows (i, j) pair a[i] with b[j]; it
+            minimises the sum of squared distances.
+        displacements: (k,) float64, m: the distance of each assigned pair, in row order.
+        max_displacement: largest assigned distance, m (0 when k = 0).
+        mean_displacement: mean assigned distance, m (0 when k = 0).
+        rms_displacement: root mean square of the assigned distances, m; the optimal
+            value itself, so it is exactly invariant under relabelling.
+        hausdorff: symmetric Hausdorff distance, m (inf when exactly one set is empty).
+        chamfer: ½ (mean over a of the distance to the nearest b + the same from b), m.
+        worst_pairs: the `WORST` assigned pairs with the largest distance, largest first.
+        unmatched_a: indices of a left without a partner (when n_a > n_b).
+        unmatched_b: indices of b left without a partner (when n_b > n_a).
+    """
+
+    n_a: int
+    n_b: int
+    count_mismatch: int
+    assignment: np.ndarray
+    displacements: np.ndarray
+    max_displacement: float
+    mean_displacement: float
+    rms_displacement: float
+    hausdorff: float
+    chamfer: float
+    worst_pairs: tuple[Pair, ...]
+    unmatched_a: tuple[int, ...]
+    unmatched_b: tuple[int, ...]
+
+    def within(self, tolerance: float) -> bool:
+        """True when the counts agree and no assigned pair is farther apart than `tolerance` m."""
+        return self.count_mismatch == 0 and self.max_displacement <= tolerance
+
+    def summary(self, labels: tuple[str, str] = ("a", "b")) -> str:
+        """A few lines for an assertion message: counts, distances and the worst pairs."""
+        la, lb = labels
+        lines = [
+            f"{la}: {self.n_a} robots, {lb}: {self.n_b} robots"
+            + (f" (count mismatch {self.count_mismatch:+d})" if self.count_mismatch else ""),
+            f"max displacement {self.max_displacement:.3g} m, mean {self.mean_displacement:.3g} m, "
+            f"rms {self.rms_displacement:.3g} m, Hausdorff {self.hausdorff:.3g} m, "
+            f"Chamfer {self.chamfer:.3g} m",
+        ]
+        if self.worst_pairs:
+            lines.append("worst pairs:")
+            lines += [
+                "  " + str(p).replace("a[", f"{la}[").replace("b[", f"{lb}[")
+                for p in self.worst_pairs
+            ]
+        if self.unmatched_a:
+            lines.append(f"unmatched in {la}: {list(self.unmatched_a)}")
+        if self.unmatched_b:
+            lines.append(f"unmatched in {lb}: {list(self.unmatched_b)}")
+        return "\n".join(lines)
+
+
+def formation_points(x: Result | np.ndarray | Sequence[Sequence[float]]) -> np.ndarray:
+    """The (M, 2) float64 points of a formation: a Result's alive final positions, or an array."""
+    pts = x.final_positions if hasattr(x, "final_positions") else x
+    arr = np.asarray(pts, dtype=np.float64)
+    if arr.size == 0:
+        return arr.reshape(0, 2)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(f"expected an (M, 2) array of positions, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError("formation positions must be finite (drop removed robots first)")
+    return arr
+
+
+def compare_formations(
+    a: Result | np.ndarray | Sequence[Sequence[float]],
+    b: Result | np.ndarray | Sequence[Sequence[float]],
+) -> FormationDiff:
+    """Compare two formations up to relabelling of the robots.
+
+    The assignment minimises the sum of *squared* distances (`linear_sum_assignment`): for a
+    translated copy b = a + t that optimum is unique (the identity), so the displacement is
+    exactly |t|, where a sum of plain distances can tie with crossed pairs. With different
+    counts, the min(n_a, n_b) points are assigned and the rest are listed as unmatched.
+
+    Args:
+        a: a Result (its alive robots in the last frame) or an (n_a, 2) array, m.
+        b: the same for the second formation, (n_b, 2).
+
+    Returns:
+        The FormationDiff; displacements in metres.
+    """
+    pa, pb = formation_points(a), formation_points(b)
+    na, nb = len(pa), len(pb)
+    k = min(na, nb)
+    if k:
+        d = np.linalg.norm(pa[:, None, :] - pb[None, :, :], axis=2)
+        rows, cols = linear_sum_assignment(d * d)
+        disp = d[rows, cols]
+        max_d, mean_d = float(disp.max()), float(disp.mean())
+        rms = math.sqrt(float(np.sum(disp * disp)) / k)
+        hausdorff = max(directed_hausdorff(pa, pb)[0], directed_hausdorff(pb, pa)[0])
+        chamfer = 0.5 * (
+            float(np.mean(cKDTree(pb).query(pa)[0])) + float(np.mean(cKDTree(pa).query(pb)[0]))
+        )
+    else:
+        rows = cols = np.zeros(0, dtype=np.int64)
+        disp = np.zeros(0)
+        max_d = mean_d = rms = 0.0
+        hausdorff = chamfer = 0.0 if na == nb else math.inf
+    order = np.argsort(-disp, kind="stable")[:WORST]
+    worst = tuple(
+        Pair(
+            int(rows[t]),
+            int(cols[t]),
+            float(disp[t]),
+            (float(pa[rows[t], 0]), float(pa[rows[t], 1])),
+            (float(pb[cols[t], 0]), float(pb[cols[t], 1])),
+        )
+        for t in order
+    )
+    return FormationDiff(
+        n_a=na,
+        n_b=nb,
+        count_mismatch=na - nb,
+        assignment=np.column_stack([rows, cols]).astype(np.int64).reshape(-1, 2),
+        displacements=disp,
+        max_displacement=max_d,
+        mean_displacement=mean_d,
+        rms_displacement=rms,
+        hausdorff=float(hausdorff),
+        chamfer=float(chamfer),
+        worst_pairs=worst,
+        unmatched_a=tuple(sorted(set(range(na)) - {int(r) for r in rows})),
+        unmatched_b=tuple(sorted(set(range(nb)) - {int(c) for c in cols})),
+    )
+
+
+# ---------------------------------------------------------------- assertions on one run
+
+
+def active_shape(result: Result) -> Shape:
+    """The target shape at the end of the run (the schedule's last active entry)."""
+    from swarm_pymunk.shapes.build import scenario_shapes
+
+    shapes = scenario_shapes(result.scenario)
+    idx = result.series.get("shape_index")
+    k = int(np.asarray(idx)[-1]) if idx is not None and len(idx) else 0
+    return shapes[min(max(k, 0), len(shapes) - 1)]
+
+
+def final_boundary_distance(result: Result) -> tuple[np.ndarray, np.ndarray]:
+    """Robot indices (M,) alive at the end and their first-order distance to ∂S (M,), m."""
+    from swarm_pymunk.shapes.base import boundary_distance
+
+    ids = np.flatnonzero(result.alive[-1])
+    q = result.positions[-1][ids]
+    if len(ids) == 0:
+        return ids, np.zeros(0)
+    return ids, boundary_distance(active_shape(result), q)
+
+
+def _nearest(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Nearest-neighbour distance (M,) and index (M,) within q; inf / -1 for a lone robot."""
+    if len(q) < 2:
+        return np.full(len(q), np.inf), np.full(len(q), -1)
+    dist, idx = cKDTree(q).query(q, k=2)
+    return dist[:, 1], idx[:, 1]
+
+
+def _proximity_range(result: Result) -> float | None:
+    ranges = [ix.range for ix in result.scenario.control.interactions if ix.kind == "proximity"]
+    return min(ranges) if ranges else None
+
+
+def _robot_line(rid: int, q: np.ndarray, dist: float, nn: float, nn_id: int) -> str:
+    who = f"robot {nn_id}" if nn_id >= 0 else "none"
+    return (
+        f"  robot {rid} at ({q[0]:.4f}, {q[1]:.4f}): distance to ∂S {dist:.4g} m, "
+        f"nearest neighbour {nn:.4g} m ({who})"
+    )
+
+
+def _min_separation_over_run(result: Result) -> tuple[float, float, int, int, np.ndarray]:
+    """Smallest centre distance over the recorded frames: value, time, i, j, frame positions."""
+    best = (math.inf, math.nan, -1, -1, np.zeros((0, 2)))
+    for t in range(len(result.times)):
+        ids = np.flatnonzero(result.alive[t])
+        if len(ids) < 2:
+            continue
+        q = result.positions[t][ids]
+        nn, nn_idx = _nearest(q)
+        m = int(np.argmin(nn))
+        if nn[m] < best[0]:
+            best = (float(nn[m]), float(result.times[t]), int(ids[m]), int(ids[nn_idx[m]]), q)
+    return best
+
+
+def assert_formation(
+    result: Result,
+    *,
+    boundary_error_max: float | None = None,
+    min_separation: float | None = None,
+    on_boundary_fraction: float | None = None,
+    edges_kept: float | None = None,
+) -> None:
+    """Assert thresholds on a run's final formation; the message lists every violation.
+
+    Each threshold is checked only when given:
+
+    * boundary_error_max (m): every alive robot's |s|/‖∇s‖ at the end is <= this.
+    * min_separation (m): the smallest centre-to-centre distance over the run is >= this
+      (the `min_separation` metric when the result has it, which also sees the frames that
+      were not recorded; else the recorded frames).
+    * on_boundary_fraction: the fraction of alive robots closer than `metrics.tolerance` to ∂S
+      at the end is >= this.
+    * edges_kept: the fraction of proximity edges (G_d) between alive robots that are
+      shorter than ε at the end is >= this.
+
+    Raises:
+        AssertionError: naming each violated threshold with its value and the worst robots
+            (index, position, distance to ∂S and to the nearest neighbour).
+    """
+    __tracebackhide__ = True
+    ids, dist = final_boundary_distance(result)
+    q = result.positions[-1][ids]
+    nn, nn_local = _nearest(q)
+    nn_ids = np.where(nn_local >= 0, ids[np.maximum(nn_local, 0)], -1)
+
+    def robots(local: np.ndarray) -> list[str]:
+        return [_robot_line(int(ids[m]), q[m], dist[m], nn[m], int(nn_ids[m])) for m in local]
+
+    problems: list[str] = []
+    if boundary_error_max is not None and len(ids):
+        worst = float(dist.max())
+        if not worst <= boundary_error_max:
+            bad = np.flatnonzero(dist > boundary_error_max)
+            local = bad[np.argsort(-dist[bad], kind="stable")][:WORST]
+            problems.append(
+                f"boundary_error_max: {worst:.4g} m > {boundary_error_max:.4g} m "
+                f"({len(bad)} of {len(ids)} robots over); worst robots:"
+            )
+            problems += robots(local)
+    if on_boundary_fraction is not None:
+        tol = result.scenario.metrics.tolerance
+        frac = float(np.mean(dist < tol)) if len(ids) else 0.0
+        if not frac >= on_boundary_fraction:
+            off = np.flatnonzero(~(dist < tol))
+            local = off[np.argsort(-dist[off], kind="stable")][:WORST]
+            problems.append(
+                f"on_boundary_fraction: {frac:.4g} < {on_boundary_fraction:.4g} "
+                f"({len(off)} of {len(ids)} robots farther than {tol:g} m from ∂S); worst robots:"
+            )
+            problems += robots(local)
+    if min_separation is not None:
+        run_min, t_min, i, j, _ = _min_separation_over_run(result)
+        value = result.metrics.get("min_separation")
+        value = float(value) if value is not None else run_min
+        if not value >= min_separation:
+            problems.append(f"min_separation: {value:.4g} m < {min_separation:.4g} m over the run")
+            if i >= 0:
+                frame = int(np.searchsorted(result.times, t_min))
+                pi, pj = result.positions[frame][i], result.positions[frame][j]
+                problems.append(
+                    f"  closest recorded pair: robots {i} ({pi[0]:.4f}, {pi[1]:.4f}) and "
+                    f"{j} ({pj[0]:.4f}, {pj[1]:.4f}), {run_min:.4g} m apart at t = {t_min:g} s"
+                )
+            close = np.flatnonzero(nn < min_separation)
+            if len(close):
+                local = close[np.argsort(nn[close], kind="stable")][:WORST]
+                problems.append("  closest robots at the end:")
+                problems += robots(local)
+    if edges_kept is not None:
+        problems += _edges_problems(result, edges_kept)
+    if problems:
+        raise AssertionError(
+            f"formation of {result.scenario.name!r} at t = {float(result.times[-1]):g} s "
+            "violates:\n" + "\n".join(problems)
+        )
+
+
+def _edges_problems(result: Result, threshold: float) -> list[str]:
+    eps = _proximity_range(result)
+    edges = np.asarray(result.edges, dtype=np.int64).reshape(-1, 2)
+    q = result.positions[-1]
+    alive = result.alive[-1]
+    if len(edges):
+        edges = edges[alive[edges[:, 0]] & alive[edges[:, 1]]]
+    if eps is None or len(edges) == 0:
+        return [f"edges_kept: no proximity edge between alive robots to check (>= {threshold:g})"]
+    length = np.linalg.norm(q[edges[:, 0]] - q[edges[:, 1]], axis=1)
+    kept = float(np.mean(length < eps))
+    if kept >= threshold:
+        return []
+    lost = np.flatnonzero(~(length < eps))
+    lines = [
+        f"edges_kept: {kept:.4g} < {threshold:.4g} ({len(lost)} of {len(edges)} edges "
+        f"not shorter than ε = {eps:g} m); longest:"
+    ]
+    for e in lost[np.argsort(-length[lost], kind="stable")][:WORST]:
+        i, j = (int(v) for v in edges[e])
+        lines.append(
+            f"  edge ({i}, {j}): {length[e]:.4g} m, robots at ({q[i, 0]:.4f}, {q[i, 1]:.4f}) "
+            f"and ({q[j, 0]:.4f}, {q[j, 1]:.4f})"
+        )
+    return lines

@@ -1,0 +1,222 @@
+"""The pymunk adapter: the only module that imports pymunk.
+
+Robots are dynamic `Body` + `Circle`; obstacles and arena walls are static shapes. State goes
+in and forces go out through `pymunk.batch`, one call per tick, in a fixed body order
+(`Space.threads = 1`, bodies added in robot order). Chipmunk integrates semi-implicitly:
+positions advance with the old velocity, then velocities take the force (and the floor drag,
+applied as `Space.damping` = exp(−γ), i.e. v ← v·exp(−γ dt) exactly).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pymunk
+import pymunk.batch as batch
+
+from swarm_pymunk.schema.scenario import (
+    BoxObstacle,
+    CircleObstacle,
+    PolygonObstacle,
+    Scenario,
+    SegmentObstacle,
+    Walls,
+)
+
+ROBOT, OBSTACLE = 1, 2
+_STATE = batch.BodyFields.POSITION | batch.BodyFields.VELOCITY
+_FORCE = batch.BodyFields.FORCE
+_VELOCITY = batch.BodyFields.VELOCITY
+_ROBOT_GROUP = 1  # shapes in one non-zero group never collide with each other
+
+
+class World:
+    """A pymunk space holding N robots, obstacles and walls.
+
+    Args:
+        scenario: the validated scenario (physics, obstacles, arena).
+        positions: (N, 2) start positions, m.
+        radii, masses, frictions, elasticities: (N,) per-robot values (m, kg, -, -).
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        positions: np.ndarray,
+        radii: np.ndarray,
+        masses: np.ndarray,
+        frictions: np.ndarray,
+        elasticities: np.ndarray,
+    ):
+        phys = scenario.physics
+        self.dt = phys.dt
+        self.space = pymunk.Space(threaded=False)
+        self.space.threads = 1
+        self.space.iterations = phys.iterations
+        self.space.gravity = (0.0, 0.0)
+        self.space.damping = math.exp(-phys.ground_drag)
+        self.n = len(positions)
+        self.bodies: list[pymunk.Body] = []
+        robot_filter = pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
+        for i in range(self.n):  # setup only
+            m, r = float(masses[i]), float(radii[i])
+            body = pymunk.Body(m, pymunk.moment_for_circle(m, 0.0, r))
+            body.position = (float(positions[i, 0]), float(positions[i, 1]))
+            shape = pymunk.Circle(body, r)
+            shape.friction = float(frictions[i])
+            shape.elasticity = float(elasticities[i])
+            shape.collision_type = ROBOT
+            shape.filter = robot_filter
+            self.space.add(body, shape)
+            self.bodies.append(body)
+        self.static_shapes: list[pymunk.Shape] = []
+        for ob in scenario.obstacles:
+            self._add_static(_obstacle_shapes(ob, self.space.static_body))
+        if scenario.arena is not None:
+            self._add_static(_wall_shapes(scenario.arena, self.space.static_body))
+        self.contacts = {"robot_robot": 0, "robot_obstacle": 0}
+        self.space.on_collision(ROBOT, ROBOT, begin=self._count_rr)
+        self.space.on_collision(ROBOT, OBSTACLE, begin=self._count_ro)
+        self._ids = {body.id: i for i, body in enumerate(self.bodies)}
+        self.alive = np.ones(self.n, dtype=bool)
+        self._order = np.arange(self.n)  # batch record k is robot _order[k]
+        self._io = batch.Buffer()
+        self._force_rows = np.zeros((self.n, 2))
+        self._force_buf = batch.Buffer()
+        self._force_buf.set_float_buf(self._force_rows.reshape(-1))
+        self._vel_rows = np.zeros((self.n, 2))
+        self._vel_buf = batch.Buffer()
+        self._vel_buf.set_float_buf(self._vel_rows.reshape(-1))
+        self.masses = np.asarray(masses, dtype=float)
+        self.ground_friction = phys.ground_friction
+        self.gravity = phys.gravity
+
+    def _add_static(self, shapes: list[pymunk.Shape]) -> None:
+        for s in shapes:
+            s.collision_type = OBSTACLE
+            self.space.add(s)
+            self.static_shapes.append(s)
+
+    def _count_rr(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        self.contacts["robot_robot"] += 1
+
+    def _count_ro(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
+        self.contacts["robot_obstacle"] += 1
+
+    def read_state(self, q: np.ndarray, v: np.ndarray) -> None:
+        """Fill q and v (N, 2) with positions (m) and velocities (m/s) of living robots."""
+        self._io.clear()
+        batch.get_space_bodies(self.space, _STATE, self._io)
+        rows = np.frombuffer(self._io.float_buf(), dtype=np.float64).reshape(-1, 4)
+        if len(self._order) == self.n:
+            q[:] = rows[:, 0:2]
+            v[:] = rows[:, 2:4]
+        else:
+            q[self._order] = rows[:, 0:2]
+            v[self._order] = rows[:, 2:4]
+
+    def write_forces(self, force: np.ndarray) -> None:
+        """Apply forces (N, 2), N, to living robots for the next step (Chipmunk resets them)."""
+        rows = self._force_rows[: len(self._order)]
+        rows[:] = force[self._order]
+        batch.set_space_bodies(self.space, _FORCE, self._force_buf)
+
+    def write_velocities(self, v: np.ndarray) -> None:
+        """Set velocities (N, 2), m/s, of living robots."""
+        rows = self._vel_rows[: len(self._order)]
+        rows[:] = v[self._order]
+        batch.set_space_bodies(self.space, _VELOCITY, self._vel_buf)
+
+    def floor_friction(self, v: np.ndarray, force: np.ndarray) -> np.ndarray:
+        """Coulomb floor friction added to `force` (N, 2), given velocities v (N, 2).
+
+        Implicit (stick-slip) form: the friction impulse over one step is at most μ m g dt and
+        never reverses the velocity the step would produce, so robots at rest stay at rest.
+        """
+        m = self.masses
+        v_next = v + force / m[:, None] * self.dt
+        speed = np.hypot(v_next[:, 0], v_next[:, 1])
+        cap = self.ground_friction * self.gravity * self.dt
+        scale = np.where(speed > cap, cap / np.maximum(speed, 1e-300), 1.0)
+        return force - (m * scale / self.dt)[:, None] * v_next
+
+    def step(self) -> None:
+        """Advance the space by one fixed dt."""
+        self.space.step(self.dt)
+
+    def remove(self, robots: np.ndarray) -> None:
+        """Take robots (indices) out of the world, e.g. failures."""
+        for i in np.asarray(robots, dtype=int).tolist():  # event only, not the hot path
+            if self.alive[i]:
+                body = self.bodies[i]
+                self.space.remove(body, *body.shapes)
+                self.alive[i] = False
+        ids = batch.Buffer()
+        batch.get_space_bodies(self.space, batch.BodyFields.BODY_ID, ids)
+        raw = np.frombuffer(ids.int_buf(), dtype=np.uintp)
+        self._order = np.array([self._ids[int(b)] for b in raw], dtype=np.int64)
+        k = len(self._order)
+        self._force_buf = batch.Buffer()
+        self._force_buf.set_float_buf(self._force_rows[:k].reshape(-1))
+        self._vel_buf = batch.Buffer()
+        self._vel_buf.set_float_buf(self._vel_rows[:k].reshape(-1))
+
+
+def _obstacle_shapes(ob: object, body: pymunk.Body) -> list[pymunk.Shape]:
+    match ob:
+        case BoxObstacle():
+            w, h = ob.size
+            c, s = math.cos(ob.angle), math.sin(ob.angle)
+            corners = [(-w / 2, -h / 2), (w / 2, -h / 2), (w / 2, h / 2), (-w / 2, h / 2)]
+            pts = [(ob.center[0] + c * x - s * y, ob.center[1] + s * x + c * y) for x, y in corners]
+            shape: pymunk.Shape = pymunk.Poly(body, pts)
+        case CircleObstacle():
+            shape = pymunk.Circle(body, ob.radius, offset=ob.center)
+        case SegmentObstacle():
+            shape = pymunk.Segment(body, ob.a, ob.b, ob.radius)
+        case PolygonObstacle():
+            shape = pymunk.Poly(body, [tuple(p) for p in ob.points])
+        case _:  # pragma: no cover - the schema admits only the above
+            raise ValueError(f"unknown obstacle {ob!r}")
+    shape.friction = ob.friction
+    shape.elasticity = ob.elasticity
+    return [shape]
+
+
+def _wall_shapes(walls: Walls, body: pymunk.Body) -> list[pymunk.Shape]:
+    x0, y0, x1, y1 = walls.box
+    t = walls.thickness / 2
+    corners = [(x0 - t, y0 - t), (x1 + t, y0 - t), (x1 + t, y1 + t), (x0 - t, y1 + t)]
+    shapes = []
+    for a, b in zip(corners, corners[1:] + corners[:1], strict=True):
+        seg = pymunk.Segment(body, a, b, t)
+        seg.friction = walls.friction
+        seg.elasticity = walls.elasticity
+        shapes.append(seg)
+    return shapes
+
+
+def overlapping_obstacles(
+    scenario: Scenario, positions: np.ndarray, radii: np.ndarray
+) -> list[int]:
+    """Robots (indices) whose bodies at `positions` overlap an obstacle or a wall."""
+    space = pymunk.Space()
+    for ob in scenario.obstacles:
+        for s in _obstacle_shapes(ob, space.static_body):
+            space.add(s)
+    if scenario.arena is not None:
+        for s in _wall_shapes(scenario.arena, space.static_body):
+            space.add(s)
+    bad = []
+    for i, (p, r) in enumerate(zip(positions.tolist(), radii.tolist(), strict=True)):  # setup only
+        hit = space.point_query_nearest(tuple(p), float(r), pymunk.ShapeFilter())
+        if hit is not None and hit.distance < float(r) - 1e-9:
+            bad.append(i)
+    if scenario.arena is not None:
+        x0, y0, x1, y1 = scenario.arena.box
+        outside = (
+            (positions[:, 0] < x0) | (positions[:, 0] > x1) | (positions[:, 1] < y0) | (positions[:, 1] > y1)
+        )
+        bad = sorted(set(bad) | set(np.flatnonzero(outside).tolist()))
+    return bad

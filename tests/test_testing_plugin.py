@@ -1,0 +1,282 @@
+"""The pytest plugin (swarm_pymunk.testing.plugin), driven through pytester inner sessions."""
+
+from __future__ import annotations
+
+import json
+import textwrap
+from importlib.metadata import entry_points
+
+import numpy as np
+import pytest
+import yaml
+
+# In-process inner sessions restore sys.modules afterwards; C extensions imported there for
+# the first time (numpy.fft via scipy) cannot be imported again. Import them here, once.
+import swarm_pymunk.sim  # noqa: F401
+import swarm_pymunk.testing.plugin  # noqa: F401
+
+pytest_plugins = ["pytester"]
+
+PLUGIN = "swarm_pymunk.testing.plugin"
+
+
+def plugin_args() -> list[str]:
+    """`-p` for the plugin, unless its pytest11 entry point already loads it.
+
+    Passing `-p` when the entry point is installed would register the module twice
+    (under two names), which pluggy refuses.
+    """
+    installed = any(ep.value == PLUGIN for ep in entry_points(group="pytest11"))
+    return [] if installed else ["-p", PLUGIN]
+
+
+# The inner test builds a Result directly from positions.json (no simulation): 8 robots on
+# the circle of radius 5; the metrics are fixed so that only what a test changes differs.
+INNER = textwrap.dedent(
+    """
+    import json
+    from pathlib import Path
+
+    import numpy as np
+    from swarm_pymunk import Result, load_scenario
+
+    HERE = Path(__file__).parent
+
+    def make_result():
+        data = json.loads((HERE / "positions.json").read_text())
+        final = np.asarray(data["final"], dtype=float)
+        n = len(final)
+        th = 2 * np.pi * np.arange(n) / n
+        start = 5.0 * np.column_stack([np.cos(th), np.sin(th)])
+        scenario = load_scenario({
+            "name": "inner",
+            "duration": 1.0,
+            "robots": {"count": n, "start": {"kind": "positions", "xy": start.tolist()}},
+            "shape": {"kind": "circle", "center": [0.0, 0.0], "radius": 5.0},
+        })
+        return Result(
+            scenario=scenario,
+            times=np.array([0.0, 1.0]),
+            positions=np.stack([start, final]),
+            velocities=np.zeros((2, n, 2), np.float32),
+            forces=np.zeros((2, n, 2), np.float32),
+            alive=np.ones((2, n), bool),
+            edges=np.zeros((0, 2), np.int64),
+            metrics=data["metrics"],
+        )
+
+    def test_formation(formation_regression):
+        formation_regression.check(make_result())
+    """
+)
+
+METRICS = {
+    "boundary_error_max": 0.001,
+    "min_separation": 3.8268343,
+    "contacts": 100,
+    "converged_time": None,
+    "wall_time": 1.5,
+}
+
+
+def circle(n: int = 8, radius: float = 5.0) -> np.ndarray:
+    th = 2 * np.pi * np.arange(n) / n
+    return radius * np.column_stack([np.cos(th), np.sin(th)]) + 1e-3 * np.arange(n)[:, None]
+
+
+@pytest.fixture
+def inner(pytester: pytest.Pytester):
+    """A pytester dir with the inner test; returns (write(final, metrics), run(*args))."""
+    pytester.makepyfile(test_form=INNER)
+
+    def write(final: np.ndarray, metrics: dict | None = None) -> None:
+        data = {"final": np.asarray(final).tolist(), "metrics": metrics or METRICS}
+        (pytester.path / "positions.json").write_text(json.dumps(data))
+
+    def run(*args: str) -> pytest.RunResult:
+        return pytester.runpytest(*plugin_args(), "-p", "no:cacheprovider", *args)
+
+    return write, run
+
+
+def golden_of(pytester: pytest.Pytester):
+    return pytester.path / "test_form" / "test_formation.yml"
+
+
+# ---------------------------------------------------------------- the golden life cycle
+
+
+def test_missing_golden_is_written_and_fails_once_then_passes(pytester, inner):
+    write, run = inner
+    write(circle())
+    first = run()
+    first.assert_outcomes(failed=1)
+    first.stdout.fnmatch_lines(["*File not found in data directory, created:*"])
+    golden = golden_of(pytester)
+    assert golden.is_file()
+    data = yaml.safe_load(golden.read_text())
+    assert data["robots"] == 8 and data["status"] == "completed" and data["removed"] == []
+    assert np.allclose(data["positions"], circle(), atol=5e-7)
+    assert "wall_time" not in data["metrics"]  # machine-dependent: never stored
+    assert data["metrics"]["contacts"] == 100
+    assert golden.read_text().startswith("# swarm_pymunk formation golden")
+    run().assert_outcomes(passed=1)
+
+
+def test_perturbed_formation_fails_naming_displacement_and_robot(pytester, inner):
+    write, run = inner
+    write(circle())
+    run()
+    before = golden_of(pytester).read_text()
+    moved = circle()
+    moved[3] += [0.03, 0.04]
+    write(moved)
+    res = run()
+    res.assert_outcomes(failed=1)
+    out = res.stdout.str()
+    assert "max displacement 0.05 m > tolerance 1e-06 m" in out
+    assert "1 of 8 robots moved" in out
+    assert f"robot 3 at ({moved[3, 0]:.6f}, {moved[3, 1]:.6f})" in out
+    assert "displacement 0.05 m" in out
+    assert "obtained:" in out and "--force-regen" in out
+    assert golden_of(pytester).read_text() == before  # a failure never rewrites the golden
+
+
+def test_small_change_within_tolerance_passes(pytester, inner):
+    write, run = inner
+    write(circle())
+    run()
+    write(circle() + 4e-7)  # below the default 1e-6 m
+    run().assert_outcomes(passed=1)
+
+
+def test_relabelled_robots_still_match(pytester, inner):
+    write, run = inner
+    write(circle())
+    run()
+    perm = np.random.default_rng(1).permutation(8)
+    assert not np.array_equal(perm, np.arange(8))
+    write(circle()[perm])
+    run().assert_outcomes(passed=1)
+
+
+def test_metric_change_fails_naming_the_metric(pytester, inner):
+    write, run = inner
+    write(circle())
+    run()
+    write(circle(), dict(METRICS, boundary_error_max=0.002, contacts=103, wall_time=99.0))
+    res = run()
+    res.assert_outcomes(failed=1)
+    res.stdout.fnmatch_lines(["*metric boundary_error_max: obtained 0.002, golden 0.001*"])
+    out = res.stdout.str()
+    assert "contacts" not in out  # 103 vs 100 is within the 5 % relative tolerance
+    assert "wall_time" not in out  # never compared
+
+
+def test_force_regen_rewrites_and_fails_then_passes(pytester, inner):
+    write, run = inner
+    write(circle())
+    run()
+    golden = golden_of(pytester)
+    same = golden.read_text()
+    # a matching golden is left alone and the test passes, as in pytest-regressions
+    run("--force-regen").assert_outcomes(passed=1)
+    assert golden.read_text() == same
+    moved = circle() * 1.01
+    write(moved)
+    res = run("--force-regen")
+    res.assert_outcomes(failed=1)
+    res.stdout.fnmatch_lines(["*Files differ and --force-regen set, regenerating file at:*"])
+    assert np.allclose(yaml.safe_load(golden.read_text())["positions"], moved, atol=5e-7)
+    run().assert_outcomes(passed=1)
+
+
+def test_regen_all_rewrites_and_passes(pytester, inner):
+    write, run = inner
+    write(circle())
+    run()
+    moved = circle() + [1.0, 0.0]
+    write(moved)
+    run("--regen-all").assert_outcomes(passed=1)
+    assert np.allclose(yaml.safe_load(golden_of(pytester).read_text())["positions"], moved)
+
+
+def test_options_work_without_pytest_regressions(pytester, inner):
+    """With pytest-regressions disabled, the plugin adds --force-regen itself."""
+    write, run = inner
+    write(circle())
+    run("-p", "no:regressions")
+    write(circle() * 1.01)
+    res = run("-p", "no:regressions", "--force-regen")
+    res.assert_outcomes(failed=1)
+    res.stdout.fnmatch_lines(["*Files differ and --force-regen set*"])
+    run("-p", "no:regressions").assert_outcomes(passed=1)
+
+
+def test_basename_and_tolerance_arguments(pytester):
+    pytester.makepyfile(
+        test_named=INNER.replace(
+            "formation_regression.check(make_result())",
+            "r = make_result()\n"
+            "        formation_regression.check(r, basename='custom', tolerance=0.1)",
+        )
+    )
+    (pytester.path / "positions.json").write_text(
+        json.dumps({"final": circle().tolist(), "metrics": METRICS})
+    )
+    args = [*plugin_args(), "-p", "no:cacheprovider"]
+    pytester.runpytest(*args).assert_outcomes(failed=1)
+    assert (pytester.path / "test_named" / "custom.yml").is_file()
+    (pytester.path / "positions.json").write_text(
+        json.dumps({"final": (circle() + 0.05).tolist(), "metrics": METRICS})
+    )
+    pytester.runpytest(*args).assert_outcomes(passed=1)  # 0.07 m < tolerance 0.1 m
+
+
+# ---------------------------------------------------------------- run_scenario
+
+
+def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
+    """A real (tiny) simulation through run_scenario, in a subprocess like a user's pytest."""
+    scenario = {
+        "name": "tiny",
+        "duration": 1.0,
+        "robots": {
+            "count": 3,
+            "start": {"kind": "positions", "xy": [[0.0, 0.0], [2.5, 0.0], [0.0, 2.5]]},
+        },
+        "shape": {"kind": "circle", "center": [0.0, 0.0], "radius": 3.0},
+        "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
+    }
+    (pytester.path / "tiny.yaml").write_text(yaml.safe_dump(scenario))
+    pytester.makepyfile(
+        test_real=textwrap.dedent(
+            """
+            def test_cached(run_scenario, swarm_scenario_runner):
+                a = run_scenario("tiny.yaml")
+                b = run_scenario("tiny.yaml", None)
+                c = run_scenario("tiny.yaml", {"robots.mass": 2.0})
+                assert a is b and a is not c
+                assert swarm_scenario_runner.runs == 2
+                assert a.ok and a.positions.shape[1] == 3
+
+            def test_golden(run_scenario, formation_regression, swarm_scenario_runner):
+                formation_regression.check(run_scenario("tiny.yaml"))
+                assert swarm_scenario_runner.runs == 2  # reused from test_cached
+
+            def test_missing(run_scenario):
+                run_scenario("nope.yaml")
+            """
+        )
+    )
+    args = [*plugin_args(), "-p", "no:cacheprovider"]
+    first = pytester.runpytest_subprocess(*args)
+    first.assert_outcomes(passed=1, failed=2)
+    first.stdout.fnmatch_lines(["*File not found in data directory, created:*"])
+    first.stdout.fnmatch_lines(["*scenario 'nope.yaml' not found; tried*"])
+    golden = yaml.safe_load((pytester.path / "test_real" / "test_golden.yml").read_text())
+    assert golden["scenario"] == "tiny" and golden["robots"] == 3
+    assert golden["duration"] == 1.0 and golden["final_time"] == pytest.approx(1.0)
+    assert "boundary_error_max" in golden["metrics"]
+    second = pytester.runpytest_subprocess(*args, "-k", "not missing")
+    second.assert_outcomes(passed=2)  # deterministic: the rerun matches its golden
