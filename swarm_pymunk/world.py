@@ -56,6 +56,7 @@ class World:
         self.space.iterations = phys.iterations
         self.space.gravity = (0.0, 0.0)
         self.space.damping = math.exp(-phys.ground_drag)
+        self.space.collision_slop = phys.collision_slop
         self.n = len(positions)
         self.bodies: list[pymunk.Body] = []
         robot_filter = pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
@@ -80,17 +81,33 @@ class World:
         self.space.on_collision(ROBOT, OBSTACLE, begin=self._count_ro)
         self._ids = {body.id: i for i, body in enumerate(self.bodies)}
         self.alive = np.ones(self.n, dtype=bool)
-        self._order = np.arange(self.n)  # batch record k is robot _order[k]
-        self._io = batch.Buffer()
-        self._force_rows = np.zeros((self.n, 2))
-        self._force_buf = batch.Buffer()
-        self._force_buf.set_float_buf(self._force_rows.reshape(-1))
-        self._vel_rows = np.zeros((self.n, 2))
-        self._vel_buf = batch.Buffer()
-        self._vel_buf.set_float_buf(self._vel_rows.reshape(-1))
         self.masses = np.asarray(masses, dtype=float)
         self.ground_friction = phys.ground_friction
         self.gravity = phys.gravity
+        self._io = batch.Buffer()
+        self._reindex()
+
+    def _reindex(self) -> None:
+        """Map batch records to robots; Chipmunk lists dynamic bodies first, then static ones.
+
+        The setter walks every body, static ones included, so its buffers get a (zero) row
+        for each static body too.
+        """
+        ids = batch.Buffer()
+        batch.get_space_bodies(self.space, batch.BodyFields.BODY_ID, ids)
+        raw = np.frombuffer(ids.int_buf(), dtype=np.uintp).tolist()
+        robots = [self._ids[b] for b in raw if b in self._ids]
+        if raw[: len(robots)] != [self.bodies[i].id for i in robots]:  # pragma: no cover
+            raise RuntimeError("pymunk did not list dynamic bodies first: batch layout changed")
+        self._order = np.array(robots, dtype=np.int64)  # batch record k is robot _order[k]
+        self._k = len(robots)
+        self._force_rows = np.zeros((len(raw), 2))
+        self._force_buf = batch.Buffer()
+        self._force_buf.set_float_buf(self._force_rows.reshape(-1))
+        self._vel_rows = np.zeros((len(raw), 2))
+        self._vel_buf = batch.Buffer()
+        self._vel_buf.set_float_buf(self._vel_rows.reshape(-1))
+        self._identity = self._k == self.n and bool(np.all(self._order == np.arange(self.n)))
 
     def _add_static(self, shapes: list[pymunk.Shape]) -> None:
         for s in shapes:
@@ -108,8 +125,8 @@ class World:
         """Fill q and v (N, 2) with positions (m) and velocities (m/s) of living robots."""
         self._io.clear()
         batch.get_space_bodies(self.space, _STATE, self._io)
-        rows = np.frombuffer(self._io.float_buf(), dtype=np.float64).reshape(-1, 4)
-        if len(self._order) == self.n:
+        rows = np.frombuffer(self._io.float_buf(), dtype=np.float64).reshape(-1, 4)[: self._k]
+        if self._identity:
             q[:] = rows[:, 0:2]
             v[:] = rows[:, 2:4]
         else:
@@ -118,14 +135,12 @@ class World:
 
     def write_forces(self, force: np.ndarray) -> None:
         """Apply forces (N, 2), N, to living robots for the next step (Chipmunk resets them)."""
-        rows = self._force_rows[: len(self._order)]
-        rows[:] = force[self._order]
+        self._force_rows[: self._k] = force if self._identity else force[self._order]
         batch.set_space_bodies(self.space, _FORCE, self._force_buf)
 
     def write_velocities(self, v: np.ndarray) -> None:
         """Set velocities (N, 2), m/s, of living robots."""
-        rows = self._vel_rows[: len(self._order)]
-        rows[:] = v[self._order]
+        self._vel_rows[: self._k] = v if self._identity else v[self._order]
         batch.set_space_bodies(self.space, _VELOCITY, self._vel_buf)
 
     def floor_friction(self, v: np.ndarray, force: np.ndarray) -> np.ndarray:
@@ -152,15 +167,7 @@ class World:
                 body = self.bodies[i]
                 self.space.remove(body, *body.shapes)
                 self.alive[i] = False
-        ids = batch.Buffer()
-        batch.get_space_bodies(self.space, batch.BodyFields.BODY_ID, ids)
-        raw = np.frombuffer(ids.int_buf(), dtype=np.uintp)
-        self._order = np.array([self._ids[int(b)] for b in raw], dtype=np.int64)
-        k = len(self._order)
-        self._force_buf = batch.Buffer()
-        self._force_buf.set_float_buf(self._force_rows[:k].reshape(-1))
-        self._vel_buf = batch.Buffer()
-        self._vel_buf.set_float_buf(self._vel_rows[:k].reshape(-1))
+        self._reindex()
 
 
 def _obstacle_shapes(ob: object, body: pymunk.Body) -> list[pymunk.Shape]:

@@ -13,7 +13,6 @@ import yaml
 # In-process inner sessions restore sys.modules afterwards; C extensions imported there for
 # the first time (numpy.fft via scipy) cannot be imported again. Import them here, once.
 import swarm_pymunk.sim  # noqa: F401
-import swarm_pymunk.testing.plugin  # noqa: F401
 
 pytest_plugins = ["pytester"]
 
@@ -21,13 +20,16 @@ PLUGIN = "swarm_pymunk.testing.plugin"
 
 
 def plugin_args() -> list[str]:
-    """`-p` for the plugin, unless its pytest11 entry point already loads it.
+    """Arguments of an inner session: `-p` for the plugin unless its entry point loads it.
 
     Passing `-p` when the entry point is installed would register the module twice
-    (under two names), which pluggy refuses.
+    (under two names), which pluggy refuses. The hypothesis plugin is left out for speed
+    (it re-imports hypothesis, assertion-rewritten, in every in-process session).
     """
     installed = any(ep.value == PLUGIN for ep in entry_points(group="pytest11"))
-    return [] if installed else ["-p", PLUGIN]
+    extra = ["-p", "no:cacheprovider", "-p", "no:hypothesispytest"]
+    extra += ["-W", "ignore::pytest.PytestAssertRewriteWarning"]
+    return extra if installed else ["-p", PLUGIN, *extra]
 
 
 # The inner test builds a Result directly from positions.json (no simulation): 8 robots on
@@ -94,7 +96,7 @@ def inner(pytester: pytest.Pytester):
         (pytester.path / "positions.json").write_text(json.dumps(data))
 
     def run(*args: str) -> pytest.RunResult:
-        return pytester.runpytest(*plugin_args(), "-p", "no:cacheprovider", *args)
+        return pytester.runpytest(*plugin_args(), *args)
 
     return write, run
 
@@ -218,13 +220,13 @@ def test_basename_and_tolerance_arguments(pytester):
         test_named=INNER.replace(
             "formation_regression.check(make_result())",
             "r = make_result()\n"
-            "        formation_regression.check(r, basename='custom', tolerance=0.1)",
+            "    formation_regression.check(r, basename='custom', tolerance=0.1)",
         )
     )
     (pytester.path / "positions.json").write_text(
         json.dumps({"final": circle().tolist(), "metrics": METRICS})
     )
-    args = [*plugin_args(), "-p", "no:cacheprovider"]
+    args = [*plugin_args()]
     pytester.runpytest(*args).assert_outcomes(failed=1)
     assert (pytester.path / "test_named" / "custom.yml").is_file()
     (pytester.path / "positions.json").write_text(
@@ -269,7 +271,7 @@ def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
             """
         )
     )
-    args = [*plugin_args(), "-p", "no:cacheprovider"]
+    args = [*plugin_args()]
     first = pytester.runpytest_subprocess(*args)
     first.assert_outcomes(passed=1, failed=2)
     first.stdout.fnmatch_lines(["*File not found in data directory, created:*"])

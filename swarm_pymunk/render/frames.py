@@ -114,19 +114,23 @@ class FrameRenderer:
         if k not in self._static:
             wants_shape = bool({"boundary", "heatmap"} & self.show)
             shape = self.shapes[k] if wants_shape else None
-            self._static[k] = static_layer(self.view, self.result.scenario, shape, self.show, self.style)
-        return self._static[k]
+            rgb = static_layer(self.view, self.result.scenario, shape, self.show, self.style)
+            rgbx = np.full((*rgb.shape[:2], 4), 255, dtype=np.uint8)
+            rgbx[..., :3] = rgb
+            self._static[k] = rgbx
+        return self._static[k][..., :3]
 
     def render(self, index: int) -> np.ndarray:
         """Draw saved frame `index` of the result.
 
         Returns:
-            (height, width, 3) uint8, y up on screen. The buffer is reused by the next call:
-            copy it to keep it.
+            (height, width, 3) uint8, y up on screen: a view of a buffer that the next call
+            reuses (copy it to keep it).
         """
         k = int(index)
         si = int(self.shape_index[k])
-        self.canvas.reset(self.background(si))
+        self.background(si)
+        self.canvas.reset(self._static[si])
         pos = np.asarray(self.positions[k], dtype=float)
         alive = self.alive[k] & np.isfinite(pos).all(axis=1)
         shape = self.shapes[si]
@@ -148,6 +152,11 @@ class FrameRenderer:
         if "hud" in self.show:
             self._draw_hud(k, si, alive, dist)
         return self.canvas.rgb
+
+    def render_rgbx(self, index: int) -> np.ndarray:
+        """Like `render`, as the canvas' (height, width, 4) uint8 RGBX buffer (X = 255)."""
+        self.render(index)
+        return self.canvas.rgbx
 
     def iter_frames(self, indices: Iterable[int]) -> Iterator[np.ndarray]:
         """Yield `render(i)` for each saved-frame index (the same reused buffer each time)."""
@@ -195,7 +204,7 @@ class FrameRenderer:
             colour = np.tile(self.palette, (len(idx) - 1, 1))
         else:
             colour = np.asarray(self.style.trail, dtype=np.float32)
-        self.canvas.segments(a, b, self.style.trail_width, colour, alpha)
+        self.canvas.strokes(a, b, self.style.trail_width, colour, alpha)
 
     def _draw_edges(self, pos: np.ndarray, alive: np.ndarray) -> None:
         s = self.style
@@ -224,7 +233,7 @@ class FrameRenderer:
             colour = np.asarray(s.edge, dtype=np.float32)
         else:
             return
-        self.canvas.segments(
+        self.canvas.strokes(
             self.view.to_pixel(a), self.view.to_pixel(b), s.edge_width, colour, s.edge_alpha
         )
 

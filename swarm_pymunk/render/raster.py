@@ -52,13 +52,30 @@ class Canvas:
 
     def __init__(self, width: int, height: int):
         self.width, self.height = int(width), int(height)
-        self.rgb = np.zeros((self.height, self.width, 3), dtype=np.uint8)
-        self._flat = self.rgb.reshape(-1, 3)
+        # RGBX: four bytes a pixel, so that a pixel is one uint32 for gathers and scatters
+        # (3-byte rows are slow to fancy-index) and ffmpeg takes it as-is (pix_fmt rgb0).
+        self.rgbx = np.full((self.height, self.width, 4), 255, dtype=np.uint8)
+        self._flat = self.rgbx.view(np.uint32).reshape(-1)
         self._key = np.zeros(self.width * self.height, dtype=np.int64)
 
+    @property
+    def rgb(self) -> np.ndarray:
+        """The frame (height, width, 3) uint8, a view into the canvas."""
+        return self.rgbx[..., :3]
+
     def reset(self, background: np.ndarray) -> None:
-        """Copy `background` (height, width, 3) uint8 into the frame."""
-        np.copyto(self.rgb, background)
+        """Copy `background`, (height, width, 3) or (height, width, 4) uint8, into the frame."""
+        if background.shape[-1] == 4:
+            np.copyto(self.rgbx, background)
+        else:
+            self.rgbx[..., :3] = background
+
+    def _blend(self, touched: np.ndarray, colour: np.ndarray, alpha: np.ndarray) -> None:
+        """Blend colour (M, 3) or (3,) with opacity (M, 1) over the flat pixels `touched`."""
+        dst = self._flat[touched].view(np.uint8).reshape(-1, 4)
+        rgb = dst[:, :3].astype(np.float32)
+        dst[:, :3] = rgb + (np.asarray(colour, dtype=np.float32) - rgb) * alpha + 0.5
+        self._flat[touched] = dst.view(np.uint32).reshape(-1)
 
     # ------------------------------------------------------------ compositing
 
@@ -87,16 +104,16 @@ class Canvas:
             idx = None
         if pixels.size == 0:
             return
-        elem = np.arange(pixels.size, dtype=np.int64)
-        np.maximum.at(self._key, pixels, (q << 32) | elem)
-        touched = np.flatnonzero(self._key)
-        key = self._key[touched]
-        self._key[touched] = 0
-        win = key & 0xFFFFFFFF
-        a = ((key >> 32).astype(np.float32) / _ALPHA_LEVELS)[:, None]
+        packed = (q << 32) | np.arange(pixels.size, dtype=np.int64)
+        np.maximum.at(self._key, pixels, packed)
+        # Each pixel's winner is the one element whose packed key survived: no frame scan.
+        won = self._key[pixels] == packed
+        self._key[pixels] = 0
+        touched = pixels[won]
+        win = np.flatnonzero(won)
+        a = (q[win].astype(np.float32) / _ALPHA_LEVELS)[:, None]
         colour = np.asarray(colour_of(win if idx is None else idx[win]), dtype=np.float32)
-        dst = self._flat[touched].astype(np.float32)
-        self._flat[touched] = (dst + (colour - dst) * a + 0.5).astype(np.uint8)
+        self._blend(touched, colour, a)
 
     # ------------------------------------------------------------ primitives
 
@@ -192,15 +209,21 @@ class Canvas:
         rgb = np.asarray(colour, dtype=np.float32)
         self.composite(pixels, cov * alpha, lambda win: np.broadcast_to(rgb, (len(win), 3)))
 
-    def segments(
+    def strokes(
         self,
         a: np.ndarray,
         b: np.ndarray,
         width: float,
         colour: np.ndarray,
         alpha: np.ndarray | float = 1.0,
+        spacing: float | None = None,
     ) -> None:
-        """Anti-aliased line segments with round caps; joints of polylines are seamless.
+        """Thin anti-aliased lines by splatting: fast, for trails and graph edges.
+
+        Each segment is sampled every `spacing` px; every sample adds a separable tent of
+        half-width h = max(width, 1) px, weighted so that a line's cross-section is a tent
+        of full width at half maximum `width` with peak opacity min(width, 1) · alpha.
+        Overlaps add up (clipped at opaque), as ink would; colours mix by weight.
 
         Args:
             a: (S, 2) start points, continuous pixel coordinates.
@@ -208,47 +231,95 @@ class Canvas:
             width: line width, px.
             colour: (S, 3) or (3,) RGB 0..255.
             alpha: (S,) or scalar opacity.
+            spacing: sample spacing along the line, px; default 0.7 h (1 px for h = 1,
+                where the bilinear tent is a partition of unity).
         """
         a = np.asarray(a, dtype=np.float64)
         b = np.asarray(b, dtype=np.float64)
         if len(a) == 0:
             return
+        n = len(a)
         ok = np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
         ok &= self._segment_visible(a, b, width)
-        n = len(a)
-        colour = np.broadcast_to(np.asarray(colour, dtype=np.float32), (n, 3))
         alpha_s = np.broadcast_to(np.asarray(alpha, dtype=np.float64), (n,))
+        ok &= alpha_s > 0
         seg = np.flatnonzero(ok)
         if seg.size == 0:
             return
         a, b = a[seg], b[seg]
-        # Split into pieces no longer than _MAX_PIECE so each fits a fixed small window.
+        h = max(float(width), 1.0)
+        if spacing is None:
+            spacing = 1.0 if h == 1.0 else 0.7 * h
         length = np.hypot(*(b - a).T)
-        n_pieces = np.maximum(np.ceil(length / _MAX_PIECE).astype(np.int64), 1)
-        owner = np.repeat(np.arange(seg.size), n_pieces)
-        first = np.repeat(np.cumsum(n_pieces) - n_pieces, n_pieces)
-        step = np.arange(owner.size) - first
-        t0 = (step / n_pieces[owner])[:, None]
-        t1 = ((step + 1) / n_pieces[owner])[:, None]
-        d = b[owner] - a[owner]
-        pa = a[owner] + t0 * d
-        pb = a[owner] + t1 * d
-        piece_len = length[owner] / n_pieces[owner]
-        half = 0.5 * width
-        parts_pix, parts_cov, parts_owner = [], [], []
-        short = piece_len <= _SHORT_PIECE
-        for group, max_len in ((np.flatnonzero(short), _SHORT_PIECE), (np.flatnonzero(~short), _MAX_PIECE)):
-            if group.size == 0:
-                continue
-            pix, cov, who = self._pieces(pa[group], pb[group], half, max_len)
-            parts_pix.append(pix)
-            parts_cov.append(cov)
-            parts_owner.append(seg[owner[group[who]]])
-        pixels = np.concatenate(parts_pix)
-        cov = np.concatenate(parts_cov)
-        who = np.concatenate(parts_owner)
-        cov = np.minimum(cov, max(width, 1e-3))  # hairlines thinner than 1 px: fainter
-        self.composite(pixels, cov * alpha_s[who], lambda win: colour[who[win]])
+        count = np.maximum(np.ceil(length / spacing).astype(np.int64), 1)
+        owner = np.repeat(np.arange(seg.size), count)
+        first = np.repeat(np.cumsum(count) - count, count)
+        # Sample midpoints of equal sub-intervals: joints are never counted twice.
+        t = ((np.arange(owner.size) - first) + 0.5) / count[owner]
+        p = a[owner] + t[:, None] * (b - a)[owner]
+        weight = (min(float(width), h) * length / count)[owner] * alpha_s[seg][owner]
+        if h == 1.0:
+            pix, w = self._bilinear_taps(p, weight)
+            taps2 = 4
+        else:
+            pix, w = self._tent_taps(p, weight, h)
+            taps2 = int(np.ceil(2.0 * h)) ** 2
+        npx = self.width * self.height
+        cover = np.bincount(pix, weights=w, minlength=npx)
+        touched = np.flatnonzero(cover > 0.5 / _ALPHA_LEVELS)
+        if touched.size == 0:
+            return
+        a_px = np.minimum(cover[touched], 1.0).astype(np.float32)[:, None]
+        colour = np.asarray(colour, dtype=np.float64)
+        if colour.ndim == 2:
+            col = colour[seg][owner]
+            rgb = np.column_stack(
+                [
+                    np.bincount(pix, weights=w * np.repeat(col[:, c], taps2), minlength=npx)[
+                        touched
+                    ]
+                    for c in range(3)
+                ]
+            ) / cover[touched][:, None]
+        else:
+            rgb = colour[None, :]
+        self._blend(touched, rgb, a_px)
+
+    def _bilinear_taps(self, p: np.ndarray, weight: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Flat pixels and weights (4P,) of bilinear splats of points p (P, 2)."""
+        q = p - 0.5
+        base = np.floor(q)
+        f = (q - base).astype(np.float32)
+        bu = base[:, 0].astype(np.int64)
+        bv = base[:, 1].astype(np.int64)
+        # Points within a pixel of the frame's edge are dropped (zero weight), not wrapped.
+        ok = (bu >= 0) & (bu < self.width - 1) & (bv >= 0) & (bv < self.height - 1)
+        weight = np.where(ok, weight, 0.0)
+        corner = np.clip(bv, 0, self.height - 2) * self.width + np.clip(bu, 0, self.width - 2)
+        pix = np.stack([corner, corner + 1, corner + self.width, corner + self.width + 1], axis=1)
+        fu, fv = f[:, 0], f[:, 1]
+        wt = weight.astype(np.float32)
+        gu, gv = 1.0 - fu, 1.0 - fv
+        w = np.stack([gu * gv, fu * gv, gu * fv, fu * fv], axis=1) * wt[:, None]
+        return pix.ravel(), w.ravel()
+
+    def _tent_taps(
+        self, p: np.ndarray, weight: np.ndarray, h: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Flat pixels and weights (T²P,) of separable tents of half-width h px at p (P, 2)."""
+        taps = int(np.ceil(2.0 * h))
+        j0 = np.ceil(p - 0.5 - h).astype(np.int64)  # first pixel column/row under the tent
+        offs = np.arange(taps)
+        cu = j0[:, 0:1] + offs  # (P, taps) columns
+        cv = j0[:, 1:2] + offs  # (P, taps) rows
+        wu = np.maximum(0.0, 1.0 - np.abs(cu + 0.5 - p[:, 0:1]) / h) / h
+        wv = np.maximum(0.0, 1.0 - np.abs(cv + 0.5 - p[:, 1:2]) / h) / h
+        wu = np.where((cu >= 0) & (cu < self.width), wu, 0.0) * weight[:, None]
+        wv = np.where((cv >= 0) & (cv < self.height), wv, 0.0)
+        pix = (np.clip(cv, 0, self.height - 1) * self.width)[:, :, None] + np.clip(
+            cu, 0, self.width - 1
+        )[:, None, :]
+        return pix.ravel(), (wv[:, :, None] * wu[:, None, :]).ravel()
 
     def _segment_visible(self, a: np.ndarray, b: np.ndarray, width: float) -> np.ndarray:
         """(S,) bool: the segment's bounding box meets the frame."""
@@ -256,27 +327,6 @@ class Canvas:
         lo = np.minimum(a, b) - m
         hi = np.maximum(a, b) + m
         return (hi[:, 0] >= 0) & (lo[:, 0] <= self.width) & (hi[:, 1] >= 0) & (lo[:, 1] <= self.height)
-
-    def _pieces(
-        self, pa: np.ndarray, pb: np.ndarray, half: float, max_len: float
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Elements of pieces (P, 2)-(P, 2) no longer than `max_len`: pixels, coverage, piece."""
-        mid = 0.5 * (pa + pb)
-        # A pixel centre within half + 0.5 of the piece is within this of floor(mid).
-        reach = 0.5 * max_len + half + 0.5 + np.sqrt(0.5)
-        offsets = _disc_offsets(float(np.ceil(reach * 2) / 2))
-        base = np.floor(mid).astype(np.int64)
-        u, v = self._place(base, offsets)
-        pu = u + 0.5 - pa[:, 0:1]
-        pv = v + 0.5 - pa[:, 1:2]
-        d = pb - pa
-        dd = np.maximum((d * d).sum(axis=1), 1e-12)[:, None]
-        t = np.clip((pu * d[:, 0:1] + pv * d[:, 1:2]) / dd, 0.0, 1.0)
-        eu = pu - t * d[:, 0:1]
-        ev = pv - t * d[:, 1:2]
-        cov = np.clip(half + 0.5 - np.sqrt(eu * eu + ev * ev), 0.0, 1.0)
-        pixels, cov, sel = self._flatten(u, v, cov)
-        return pixels, cov, sel // offsets.shape[0]
 
     # ------------------------------------------------------------ overlays
 
@@ -286,9 +336,9 @@ class Canvas:
         y0, y1 = max(y0, 0), min(y1, self.height)
         if x1 <= x0 or y1 <= y0:
             return
-        region = self.rgb[y0:y1, x0:x1].astype(np.float32)
-        rgb = np.asarray(colour, dtype=np.float32)
-        self.rgb[y0:y1, x0:x1] = (region + (rgb - region) * alpha + 0.5).astype(np.uint8)
+        region = self.rgbx[y0:y1, x0:x1, :3]
+        f = region.astype(np.float32)
+        region[...] = f + (np.asarray(colour, dtype=np.float32) - f) * alpha + 0.5
 
     def mask(self, mask: np.ndarray, x: int, y: int, colour: tuple) -> None:
         """Blend `colour` through an alpha mask (h, w) in 0..1 placed with its corner at (x, y)."""
@@ -298,6 +348,6 @@ class Canvas:
         if x1 <= x0 or y1 <= y0:
             return
         m = mask[y0 - y : y1 - y, x0 - x : x1 - x, None].astype(np.float32)
-        region = self.rgb[y0:y1, x0:x1].astype(np.float32)
-        rgb = np.asarray(colour, dtype=np.float32)
-        self.rgb[y0:y1, x0:x1] = (region + (rgb - region) * m + 0.5).astype(np.uint8)
+        region = self.rgbx[y0:y1, x0:x1, :3]
+        f = region.astype(np.float32)
+        region[...] = f + (np.asarray(colour, dtype=np.float32) - f) * m + 0.5

@@ -44,6 +44,9 @@ class Physics(Model):
     ground_friction: NonNegativeFloat = Field(
         0.0, description="Coulomb floor friction coefficient μ (force μ m g against motion)."
     )
+    collision_slop: NonNegativeFloat = Field(
+        0.005, description="Overlap Chipmunk allows between touching shapes, m."
+    )
     gravity: PositiveFloat = Field(9.81, description="g for Coulomb floor friction, m/s².")
     max_speed: PositiveFloat = Field(
         1000.0, description="A robot faster than this (m/s) ends the run as failed (blow-up)."

@@ -4,11 +4,13 @@ An outline is a list of closed polylines, each (M, 2) float64, metres, without t
 closing point repeated. Nesting decides inside and outside by the even–odd rule (a
 contour inside an odd number of others is a hole), as fonts and masks have it.
 Constraint points (Turk & O'Brien 2002; Carr et al. 2001): points sampled evenly on
-every contour with value 0, and each offset by d along the inward normal (value −d) and
-the outward normal (value +d). d is clipped per point to half the radius of the largest
-disc that touches the outline there from that side, so an offset never crosses to the
-other side of a thin stroke or a narrow gap; offsets clipped below a tenth of d are
-dropped (at sharp corners the normal is unreliable).
+every contour with value 0, and each offset by d along the inward normal (value −dist)
+and the outward normal (value +dist), dist being the offset point's distance to the
+outline (= d on straight and gently curved parts, less at corners). d is clipped per
+point to half the radius of the largest disc that touches the outline there from that
+side, so an offset never crosses to the other side of a thin stroke or a narrow gap;
+offsets clipped below a tenth of d are dropped (at sharp corners the normal is
+unreliable).
 
 Pure numpy: no matplotlib, no pymunk.
 """
@@ -56,7 +58,9 @@ class Constraints:
     @property
     def values(self) -> np.ndarray:
         """All values, (m,), in the order of `points`."""
-        return np.concatenate([np.zeros(len(self.boundary)), self.inside_values, self.outside_values])
+        return np.concatenate(
+            [np.zeros(len(self.boundary)), self.inside_values, self.outside_values]
+        )
 
     def with_points(
         self,
@@ -188,7 +192,15 @@ def outline_constraints(
     keep_out = d_out >= _MIN_OFFSET_FRACTION * offset
     inside = boundary[keep_in] + d_in[keep_in, None] * normals[keep_in]
     outside = boundary[keep_out] - d_out[keep_out, None] * normals[keep_out]
-    return Constraints(boundary, inside, -d_in[keep_in], outside, d_out[keep_out])
+    # The value is the distance to the outline itself, not d: at a corner an offset along
+    # the bisector is nearer to the sides than d, and −d there would bulge the zero set.
+    return Constraints(
+        boundary,
+        inside,
+        -distance_to_outline(inside, oriented),
+        outside,
+        distance_to_outline(outside, oriented),
+    )
 
 
 def polygon_is_simple(poly: np.ndarray) -> tuple[int, int] | None:
@@ -221,10 +233,29 @@ def outline_box(contours: list[np.ndarray]) -> tuple[float, float, float, float]
     return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
 
 
-def fit_box(contours: list[np.ndarray], height: float, center: tuple[float, float]) -> list[np.ndarray]:
+def fit_box(
+    contours: list[np.ndarray], height: float, center: tuple[float, float]
+) -> list[np.ndarray]:
     """Scale contours uniformly so their box is `height` tall, then centre the box on `center`."""
     x0, y0, x1, y1 = outline_box(contours)
     k = height / (y1 - y0)
     mid = np.array([(x0 + x1) / 2, (y0 + y1) / 2])
     c = np.asarray(center, dtype=float)
     return [(pts - mid) * k + c for pts in contours]
+
+
+def distance_to_outline(points: np.ndarray, contours: list[np.ndarray]) -> np.ndarray:
+    """Euclidean distance (N,) from points (N, 2) to the nearest edge of any closed contour."""
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    a = np.concatenate(contours)
+    b = np.concatenate([np.roll(c, -1, axis=0) for c in contours])
+    ab = b - a
+    len2 = np.maximum(np.sum(ab * ab, axis=1), 1e-300)
+    out = np.full(len(pts), np.inf)
+    block = max(1, (1 << 20) // max(len(a), 1))
+    for i0 in range(0, len(pts), block):
+        p = pts[i0 : i0 + block, None, :]
+        t = np.clip(np.sum((p - a) * ab, axis=2) / len2, 0.0, 1.0)
+        d = p - (a + t[..., None] * ab)
+        out[i0 : i0 + block] = np.sqrt(np.min(np.sum(d * d, axis=2), axis=1))
+    return out

@@ -145,10 +145,10 @@ def fit_tps(points: np.ndarray, values: np.ndarray, duplicate_tol: float = 1e-9)
     coeffs = _solve(lhs, rhs)
     residual = float(np.max(np.abs(lhs @ coeffs - rhs)))
     if not np.all(np.isfinite(coeffs)) or residual > 1e-6 * max(1.0, float(np.max(np.abs(b)))):
-        raise SingularSystemError(f"the TPS system is numerically singular (residual {residual:.3g})")
-    return TpsField(
-        centers=c, weights=coeffs[:m], affine=coeffs[m:], shift=shift, scale=scale
-    )
+        raise SingularSystemError(
+            f"the TPS system is numerically singular (residual {residual:.3g})"
+        )
+    return TpsField(centers=c, weights=coeffs[:m], affine=coeffs[m:], shift=shift, scale=scale)
 
 
 def _solve(lhs: np.ndarray, rhs: np.ndarray) -> np.ndarray:

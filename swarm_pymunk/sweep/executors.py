@@ -1,4 +1,4 @@
-"""Where runs execute: a local process pool or a dask cluster, both as `concurrent.futures.Executor`.
+"""Where runs execute: a local process pool or a dask cluster, behind one Executor interface.
 
     scheduler=None           ProcessPoolExecutor(workers), 'spawn' context
     scheduler="local"        distributed.LocalCluster(n_workers=workers, threads_per_worker=1)
@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import threading
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor
 from typing import Any
@@ -20,6 +21,27 @@ __all__ = ["ExecutorHandle", "SweepRuntimeError", "open_executor"]
 
 class SweepRuntimeError(RuntimeError):
     """The sweep itself cannot go on (no scheduler, missing extra, store not writable)."""
+
+
+CONNECT_TIMEOUT = 20.0
+"""Seconds to wait for a remote dask scheduler to answer."""
+
+PARENT_POLL = 1.0
+"""Seconds between a pool worker's checks that the sweep process is still alive."""
+
+
+def _exit_with_parent(parent: int) -> None:
+    """Pool initializer: end this worker when the sweep process dies (e.g. SIGKILLed).
+
+    An idle worker of a killed parent otherwise waits on its queue forever.
+    """
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
 class ExecutorHandle:
@@ -50,7 +72,12 @@ class ExecutorHandle:
 
     def _pool(self) -> ProcessPoolExecutor:
         # spawn: a fresh interpreter per worker, no inherited locks or threads (dask's default too).
-        return ProcessPoolExecutor(max_workers=self._workers, mp_context=multiprocessing.get_context("spawn"))
+        return ProcessPoolExecutor(
+            max_workers=self._workers,
+            mp_context=multiprocessing.get_context("spawn"),
+            initializer=_exit_with_parent,
+            initargs=(os.getpid(),),
+        )
 
     def _dask(self, scheduler: str) -> Executor:
         try:
@@ -76,9 +103,11 @@ class ExecutorHandle:
             self.description = f"a local dask cluster of {self._workers} workers"
         else:
             try:
-                self._client = Client(scheduler, timeout="20s")
+                self._client = Client(scheduler, timeout=CONNECT_TIMEOUT)
             except Exception as exc:
-                raise SweepRuntimeError(f"cannot connect to the dask scheduler at {scheduler}: {exc}") from exc
+                raise SweepRuntimeError(
+                    f"cannot connect to the dask scheduler at {scheduler}: {exc}"
+                ) from exc
             n = self._nthreads()
             self.description = f"the dask scheduler at {scheduler} ({n} worker threads now)"
         return self._client.get_executor()
@@ -123,5 +152,5 @@ class ExecutorHandle:
 
 
 def open_executor(workers: int | None = None, scheduler: str | None = None) -> ExecutorHandle:
-    """An ExecutorHandle for `workers` local processes or the dask `scheduler` ('local' or an address)."""
+    """An ExecutorHandle: `workers` local processes, or the dask `scheduler` ('local' / address)."""
     return ExecutorHandle(workers, scheduler)

@@ -13,6 +13,7 @@ import json
 import types
 import typing
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -21,7 +22,7 @@ from pydantic import BaseModel
 
 from swarm_pymunk.scenario import ScenarioError, dump_scenario, load_scenario
 from swarm_pymunk.schema.scenario import Scenario
-from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample, SweepError, SweepSpec, load_sweep
+from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample, SweepSpec, load_sweep
 
 __all__ = [
     "SUBSTEPS_KEY",
@@ -171,8 +172,12 @@ def check_key(key: str, base: dict[str, Any]) -> None:
             if not owners:
                 valid = sorted({f for m in models for f in m.model_fields})
                 close = difflib.get_close_matches(part, valid, n=1, cutoff=0.5)
-                hint = f"; did you mean '{close[0]}'?" if close else f"; valid keys: {', '.join(valid)}"
-                raise ScenarioError(here, f"unknown key{hint}")
+                hint = (
+                    f"; did you mean '{close[0]}'?"
+                    if close
+                    else f"; valid keys: {', '.join(valid)}"
+                )
+                raise ScenarioError(here, f"not a key of the base scenario{hint}")
             alternatives = [a for m in owners for a in _unwrap(m.model_fields[part].annotation)]
             node = node.get(part) if isinstance(node, dict) else None
         elif lists:
@@ -181,7 +186,9 @@ def check_key(key: str, base: dict[str, Any]) -> None:
             idx = int(part)
             length = len(node) if isinstance(node, list) else 0
             if not -length <= idx < length:
-                raise ScenarioError(here, f"list index out of range (the base has {length} items)")
+                raise ScenarioError(
+                    here, f"list index out of range (the base scenario's list has {length})"
+                )
             args = typing.get_args(lists[0])
             alternatives = _unwrap(args[0]) if args else [Any]
             node = node[idx]
@@ -220,30 +227,38 @@ def expand(spec: SweepSpec | dict[str, Any] | str) -> list[RunSpec]:
             warnings.simplefilter("ignore")
             base_scenario = load_scenario(spec.base)
     except ScenarioError as exc:
-        raise SweepError("base", f"the base scenario is invalid: {exc}") from None
+        raise spec.error(
+            "base", f"the base scenario is invalid: {exc}".replace("<root>: ", "")
+        ) from None
     base_data = base_scenario.model_dump(mode="json")
 
     fixed: dict[str, Any] = dict(spec.overrides)
     if spec.duration is not None:
         fixed["duration"] = spec.duration
-    for where, keys in (("overrides", spec.overrides), ("parameters", spec.parameters),
-                        ("sample.ranges", spec.sample.ranges if spec.sample else {})):
+    for where, keys in (
+        ("overrides", spec.overrides),
+        ("parameters", spec.parameters),
+        ("sample.ranges", spec.sample.ranges if spec.sample else {}),
+    ):
         for key in keys:
             if key == SUBSTEPS_KEY:
                 if where == "parameters":
-                    _check_substeps(spec.parameters[key])
+                    _check_substeps(spec, spec.parameters[key])
                     continue
-                raise SweepError(f"{where}.{key}", "control.substeps can only be a gridded parameter")
+                raise spec.error(
+                    f"{where}.{key}", "control.substeps can only be a gridded parameter"
+                )
             try:
                 check_key(key, base_data)
             except ScenarioError as exc:
-                raise SweepError(f"{where}.{exc.path}", f"{exc.message} (in the base scenario)") from None
+                raise spec.error(f"{where}.{exc.path}", exc.message) from None
 
     grid_keys = list(spec.parameters)
     grid = [parameter_values(spec.parameters[k]) for k in grid_keys]
     samples = sample_points(spec.sample) if spec.sample else [{}]
     seeds = spec.seed_list or [base_scenario.seed]
 
+    loader = _Loader(spec.base, base_data)
     runs: list[RunSpec] = []
     seen: dict[str, dict[str, Any]] = {}
     caught: dict[str, int] = {}
@@ -252,12 +267,12 @@ def expand(spec: SweepSpec | dict[str, Any] | str) -> list[RunSpec]:
         for values in itertools.product(*grid):
             for point in samples:
                 swept = dict(zip(grid_keys, values, strict=True)) | point
-                run = _resolve(spec, base_data, fixed, swept, seed, version, caught)
+                run = _resolve(spec, base_data, fixed, swept, seed, version, caught, loader)
                 if run is None:
                     skipped += 1
                     continue
                 if run.run_id in seen and not run.invalid:
-                    raise SweepError(
+                    raise spec.error(
                         "parameters",
                         f"two runs resolve to the same scenario: {_show(seen[run.run_id])} and "
                         f"{_show(swept)} (seed {seed})",
@@ -268,15 +283,42 @@ def expand(spec: SweepSpec | dict[str, Any] | str) -> list[RunSpec]:
         warnings.warn(f"{message} (in {count} of the runs)", SweepWarning, stacklevel=2)
     if skipped:
         warnings.warn(
-            f"{skipped} invalid parameter combinations skipped (invalid: skip)", SweepWarning, stacklevel=2
+            f"{skipped} invalid parameter combinations skipped (invalid: skip)",
+            SweepWarning,
+            stacklevel=2,
         )
     return runs
 
 
-def _check_substeps(values: Any) -> None:
+class _Loader:
+    """load_scenario(base file, overrides), sped up by loading from the resolved base data.
+
+    Loading from the file re-parses its YAML for every run; loading the resolved base
+    (defaults written out) with the same overrides is about twice as fast. The first
+    combination is loaded both ways and the fast path is used only if the results agree
+    (they would not if validation ever filled a default from another field).
+    """
+
+    def __init__(self, path: str, base_data: dict[str, Any]):
+        self.path, self.base_data = path, base_data
+        self.fast: bool | None = None
+
+    def __call__(self, overrides: dict[str, Any]) -> Scenario:
+        if self.fast:
+            return load_scenario(self.base_data, overrides)
+        scenario = load_scenario(self.path, overrides)
+        if self.fast is None:
+            try:
+                self.fast = load_scenario(self.base_data, overrides) == scenario
+            except ScenarioError:
+                self.fast = False
+        return scenario
+
+
+def _check_substeps(spec: SweepSpec, values: Any) -> None:
     for v in parameter_values(values):
         if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-            raise SweepError(f"parameters.{SUBSTEPS_KEY}", f"expected positive integers, got {v!r}")
+            raise spec.error(f"parameters.{SUBSTEPS_KEY}", f"expected positive integers, got {v!r}")
 
 
 def _show(values: dict[str, Any]) -> str:
@@ -291,6 +333,7 @@ def _resolve(
     seed: int,
     version: str,
     caught: dict[str, int],
+    loader: Callable[[dict[str, Any]], Scenario],
 ) -> RunSpec | None:
     """One combination applied and validated; None when skipped as invalid."""
     overrides = dict(fixed)
@@ -302,8 +345,7 @@ def _resolve(
     try:
         with warnings.catch_warnings(record=True) as got:
             warnings.simplefilter("always")
-            # From the file, not from base_data: the same path `swarm-pymunk run --set` takes.
-            scenario = load_scenario(spec.base, overrides)
+            scenario = loader(overrides)
         for w in got:
             caught[str(w.message)] = caught.get(str(w.message), 0) + 1
     except ScenarioError as exc:
@@ -321,10 +363,12 @@ def _resolve(
                 error=message,
             )
         key = next((k for k in swept if exc.path == k or exc.path.startswith(k + ".")), None)
-        where = f"parameters.{key}" if key and key in spec.parameters else (
-            f"sample.ranges.{key}" if key else "parameters"
+        where = (
+            f"parameters.{key}"
+            if key and key in spec.parameters
+            else (f"sample.ranges.{key}" if key else "parameters")
         )
-        raise SweepError(
+        raise spec.error(
             where,
             f"{message} (set 'invalid: record' to run the rest and record such runs, "
             f"or 'invalid: skip')",

@@ -21,13 +21,20 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import Field, ValidationError, field_validator, model_validator
+from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from swarm_pymunk.scenario import ScenarioError
-from swarm_pymunk.schema.common import FiniteFloat, Model, NonNegativeInt, PositiveFloat, PositiveInt
+from swarm_pymunk.schema.common import (
+    FiniteFloat,
+    Model,
+    NonNegativeInt,
+    PositiveFloat,
+    PositiveInt,
+)
 
 __all__ = [
+    "EXTRA_METRICS",
     "FINAL_METRICS",
     "Linspace",
     "Logspace",
@@ -52,7 +59,19 @@ FINAL_METRICS = (
     "contacts",
     "wall_time",
 )
-"""Final metrics of DESIGN.md §4, in table order; `success` thresholds may name these."""
+"""Final metrics of DESIGN.md §4, in table order."""
+
+EXTRA_METRICS = (
+    "contacts_robot_robot",
+    "contacts_robot_obstacle",
+    "phi_S",
+    "n_alive",
+    "repulsion_clips",
+    "proximity_clips",
+    "exploration_kicks",
+    "final_time",
+)
+"""Further final metrics `simulate` reports; `success` thresholds may name these too."""
 
 RESERVED_KEYS = ("seed",)
 """Scenario keys a sweep may not sweep directly (`seed` comes from `seeds:`)."""
@@ -100,7 +119,9 @@ class Sample(Model):
             raise _error("ranges", "expected at least one key: [low, high]")
         for key, (lo, hi) in self.ranges.items():
             if not lo < hi:
-                raise _error(f"ranges.{key}", f"expected [low, high] with low < high, got [{lo}, {hi}]")
+                raise _error(
+                    f"ranges.{key}", f"expected [low, high] with low < high, got [{lo}, {hi}]"
+                )
         for key in self.log:
             if key not in self.ranges:
                 raise _error("log", f"{key!r} is not a key of sample.ranges")
@@ -125,7 +146,11 @@ class Threshold(Model):
 
     def passes(self, value: Any) -> bool:
         """True when `value` is a finite number within the bounds."""
-        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, int | float)
+            or not math.isfinite(value)
+        ):
             return False
         if self.min is not None and value < self.min:
             return False
@@ -168,6 +193,13 @@ class SweepSpec(Model):
         "none", description="Render videos of the best/worst run, or of every run."
     )
 
+    _lines: dict[tuple[Any, ...], int] = PrivateAttr(default_factory=dict)
+    _source: str = PrivateAttr("")
+
+    def error(self, path: str, message: str) -> SweepError:
+        """A SweepError at `path` (dotted, e.g. `parameters.robots.mass`) with its file line."""
+        return SweepError(path, message, _line_of_dotted(self._lines, path), self._source)
+
     @field_validator("parameters", mode="before")
     @classmethod
     def _parameters(cls, value: Any) -> Any:
@@ -194,10 +226,13 @@ class SweepSpec(Model):
     def _success(cls, value: Any) -> Any:
         if isinstance(value, dict):
             for key in value:
-                if key not in FINAL_METRICS:
-                    close = difflib.get_close_matches(str(key), FINAL_METRICS, n=1, cutoff=0.5)
-                    hint = f"; did you mean '{close[0]}'?" if close else (
-                        f"; expected one of {', '.join(FINAL_METRICS)}"
+                known = FINAL_METRICS + EXTRA_METRICS
+                if key not in known:
+                    close = difflib.get_close_matches(str(key), known, n=1, cutoff=0.5)
+                    hint = (
+                        f"; did you mean '{close[0]}'?"
+                        if close
+                        else (f"; expected one of {', '.join(known)}")
                     )
                     raise _error(str(key), f"unknown metric{hint}")
         return value
@@ -210,8 +245,10 @@ class SweepSpec(Model):
                 raise _error(f"parameters.{key}", "also in sample.ranges: sweep a key one way")
         for key in list(self.parameters) + sorted(sampled) + list(self.overrides):
             if key in RESERVED_KEYS:
-                where = "sample.ranges" if key in sampled else (
-                    "parameters" if key in self.parameters else "overrides"
+                where = (
+                    "sample.ranges"
+                    if key in sampled
+                    else ("parameters" if key in self.parameters else "overrides")
                 )
                 raise _error(f"{where}.{key}", "the run seed comes from 'seeds:'")
         for key in self.overrides:
@@ -252,8 +289,12 @@ def _check_parameter(key: str, values: Any) -> None:
                 raise _error(key, f"duplicate value {v!r}")
             seen.add(text)
         return
-    if isinstance(values, dict) and len(values) == 1 and next(iter(values)) in ("linspace", "logspace"):
-        (kind, args), = values.items()
+    if (
+        isinstance(values, dict)
+        and len(values) == 1
+        and next(iter(values)) in ("linspace", "logspace")
+    ):
+        ((kind, args),) = values.items()
         if not isinstance(args, list) or len(args) != 3:
             raise _error(f"{key}.{kind}", f"expected [start, stop, n], got {args!r}")
         a, b, n = args
@@ -264,7 +305,9 @@ def _check_parameter(key: str, values: Any) -> None:
             raise _error(f"{key}.{kind}", f"expected a positive integer n, got {n!r}")
         return
     raise _error(
-        key, f"expected a list of values, {{linspace: [a, b, n]}} or {{logspace: [a, b, n]}}, got {values!r}"
+        key,
+        "expected a list of values, {linspace: [a, b, n]} or {logspace: [a, b, n]}, "
+        f"got {values!r}",
     )
 
 
@@ -303,20 +346,28 @@ def load_sweep(
         data, lines = _read_yaml(text, source)
         root = Path(base_dir) if base_dir is not None else p.resolve().parent
     if not isinstance(data, dict):
-        raise SweepError("", f"expected a mapping at the top level, got {type(data).__name__}", 1, source)
+        raise SweepError(
+            "", f"expected a mapping at the top level, got {type(data).__name__}", 1, source
+        )
     for key in data:
         if key not in SweepSpec.model_fields:
-            close = difflib.get_close_matches(str(key), list(SweepSpec.model_fields), n=1, cutoff=0.5)
-            hint = f"; did you mean '{close[0]}'?" if close else (
-                f"; valid keys: {', '.join(SweepSpec.model_fields)}"
+            close = difflib.get_close_matches(
+                str(key), list(SweepSpec.model_fields), n=1, cutoff=0.5
+            )
+            hint = (
+                f"; did you mean '{close[0]}'?"
+                if close
+                else (f"; valid keys: {', '.join(SweepSpec.model_fields)}")
             )
             raise SweepError(str(key), f"unknown key{hint}", lines.get((key,)), source)
     if isinstance(data.get("base"), str) and not os.path.isabs(data["base"]):
         data["base"] = str((root / data["base"]).resolve())
     try:
-        return SweepSpec.model_validate(data)
+        spec = SweepSpec.model_validate(data)
     except ValidationError as exc:
         raise _convert(exc, data, lines, source) from None
+    spec._lines, spec._source = lines, source
+    return spec
 
 
 def _read_yaml(text: str, source: str) -> tuple[Any, dict[tuple[Any, ...], int]]:
@@ -326,7 +377,9 @@ def _read_yaml(text: str, source: str) -> tuple[Any, dict[tuple[Any, ...], int]]
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise SweepError("", f"YAML syntax error: {problem}", mark.line + 1 if mark else None, source) from None
+        raise SweepError(
+            "", f"YAML syntax error: {problem}", mark.line + 1 if mark else None, source
+        ) from None
     if node is None:
         raise SweepError("", "the file is empty: expected a mapping with 'base'", None, source)
     lines: dict[tuple[Any, ...], int] = {}
@@ -380,7 +433,9 @@ def _nested_fields(path: list[Any]) -> list[str]:
     return list(SweepSpec.model_fields)
 
 
-def _convert(exc: ValidationError, data: Any, lines: dict[tuple[Any, ...], int], source: str) -> SweepError:
+def _convert(
+    exc: ValidationError, data: Any, lines: dict[tuple[Any, ...], int], source: str
+) -> SweepError:
     """The first pydantic error as a one-line SweepError with the real key path."""
     err = exc.errors()[0]
     path: list[Any] = []
@@ -406,7 +461,9 @@ def _convert(exc: ValidationError, data: Any, lines: dict[tuple[Any, ...], int],
         valid = _nested_fields(path)
         close = difflib.get_close_matches(str(path[-1]), valid, n=1, cutoff=0.5) if path else []
         message = "unknown key" + (
-            f"; did you mean '{close[0]}'?" if close else (f"; valid keys: {', '.join(valid)}" if valid else "")
+            f"; did you mean '{close[0]}'?"
+            if close
+            else (f"; valid keys: {', '.join(valid)}" if valid else "")
         )
     else:
         msg = err["msg"]
@@ -415,4 +472,3 @@ def _convert(exc: ValidationError, data: Any, lines: dict[tuple[Any, ...], int],
             text = repr(err["input"])
             message += f", got {text if len(text) <= 60 else text[:57] + '...'}"
     return SweepError(".".join(map(str, path)), message, line_of(lines, tuple(path)), source)
-

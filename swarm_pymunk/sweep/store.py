@@ -99,7 +99,10 @@ class Store:
 
     def has(self, run_id: str) -> bool:
         """True when the run is finished (in the store)."""
-        return self._db.execute("SELECT 1 FROM runs WHERE run_id = ?", (run_id,)).fetchone() is not None
+        return (
+            self._db.execute("SELECT 1 FROM runs WHERE run_id = ?", (run_id,)).fetchone()
+            is not None
+        )
 
     def done_ids(self) -> set[str]:
         """run_ids of every finished run."""

@@ -27,7 +27,12 @@ def columns_for(param_keys: list[str], rows: list[dict[str, Any]]) -> list[str]:
     """Table columns: run_id, seed, parameters, metrics (DESIGN order, then others), tail."""
     params = list(param_keys)
     extra = sorted(
-        {k for r in rows for k in r if k not in _NOT_METRICS and k not in params and k not in FINAL_METRICS}
+        {
+            k
+            for r in rows
+            for k in r
+            if k not in _NOT_METRICS and k not in params and k not in FINAL_METRICS
+        }
     )
     metrics = [m for m in FINAL_METRICS if m != "wall_time"] + extra
     return ["run_id", "seed", *params, *metrics, *TAIL_COLUMNS]
@@ -39,7 +44,9 @@ def _cell(value: Any) -> Any:
     if isinstance(value, bool):
         return "True" if value else "False"
     if isinstance(value, float):
-        return repr(value) if math.isfinite(value) else ("nan" if math.isnan(value) else repr(value))
+        return (
+            repr(value) if math.isfinite(value) else ("nan" if math.isnan(value) else repr(value))
+        )
     if isinstance(value, dict | list | tuple):
         return json.dumps(value)
     return value
@@ -60,7 +67,9 @@ def write_csv(path: str | os.PathLike[str], rows: list[dict[str, Any]], columns:
     return out
 
 
-def write_parquet(path: str | os.PathLike[str], rows: list[dict[str, Any]], columns: list[str]) -> Path | None:
+def write_parquet(
+    path: str | os.PathLike[str], rows: list[dict[str, Any]], columns: list[str]
+) -> Path | None:
     """Write rows as Parquet when pyarrow is importable; None (nothing written) otherwise."""
     try:
         import pyarrow as pa
@@ -72,7 +81,9 @@ def write_parquet(path: str | os.PathLike[str], rows: list[dict[str, Any]], colu
         col = [row.get(c) for row in rows]
         if any(isinstance(v, dict | list | tuple) for v in col):
             col = [None if v is None else json.dumps(v) for v in col]
-        elif any(isinstance(v, str) for v in col) and not all(isinstance(v, str) or v is None for v in col):
+        elif any(isinstance(v, str) for v in col) and not all(
+            isinstance(v, str) or v is None for v in col
+        ):
             col = [None if v is None else str(v) for v in col]
         elif any(isinstance(v, float) for v in col):
             col = [None if v is None else float(v) for v in col]

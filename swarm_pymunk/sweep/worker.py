@@ -21,6 +21,9 @@ from swarm_pymunk.sweep.spec import Threshold
 
 __all__ = ["RunOptions", "is_success", "run_one"]
 
+# libyaml's loader when present: the pure-Python one costs ~8 ms per run for the same data.
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 @dataclass(frozen=True, slots=True)
 class RunOptions:
@@ -97,7 +100,7 @@ def run_one(runspec: RunSpec, options: RunOptions | None = None) -> dict[str, An
 
             with warnings.catch_warnings(record=True) as got:
                 warnings.simplefilter("always")
-                scenario = load_scenario(yaml.safe_load(runspec.scenario_yaml))
+                scenario = load_scenario(yaml.load(runspec.scenario_yaml, Loader=_YAML_LOADER))
                 result = simulate(scenario)
             messages = list(dict.fromkeys(str(w.message) for w in got))
             tolerance = scenario.metrics.tolerance

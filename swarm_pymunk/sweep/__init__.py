@@ -1,0 +1,34 @@
+"""Robustness sweeps: a pure expansion of a sweep file into runs, plus a resumable runner.
+
+    runs = expand(load_sweep("scenarios/sweeps/mass-friction.yaml"))   # nothing runs
+    summary = run_sweep("scenarios/sweeps/mass-friction.yaml", workers=2)
+
+Results go to a SQLite store in the output directory as each run finishes; results.csv,
+summary.md and figures are regenerated from it. See `spec` for the file format.
+"""
+
+from swarm_pymunk.sweep.executors import SweepRuntimeError
+from swarm_pymunk.sweep.expand import RunSpec, SweepWarning, expand, run_id_of
+from swarm_pymunk.sweep.runner import SweepSummary, default_out, run_sweep, sweep_command
+from swarm_pymunk.sweep.spec import SweepError, SweepSpec, load_sweep
+from swarm_pymunk.sweep.store import Store
+from swarm_pymunk.sweep.worker import RunOptions, is_success, run_one
+
+__all__ = [
+    "RunOptions",
+    "RunSpec",
+    "Store",
+    "SweepError",
+    "SweepRuntimeError",
+    "SweepSpec",
+    "SweepSummary",
+    "SweepWarning",
+    "default_out",
+    "expand",
+    "is_success",
+    "load_sweep",
+    "run_id_of",
+    "run_one",
+    "run_sweep",
+    "sweep_command",
+]

@@ -1,0 +1,254 @@
+"""summary.md and figures of a finished sweep (matplotlib Agg, no pyplot state).
+
+Per swept parameter: success rate and median [IQR] of the main metrics per value (sampled
+or many-valued parameters are binned into quantiles), one figure each; per pair of swept
+parameters a heat map of the success rate; the best and worst runs by boundary_error_max.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["MAIN_METRICS", "group_rows", "pick_best_worst", "write_summary"]
+
+MAIN_METRICS = ("boundary_error_max", "min_separation", "converged_time", "contacts")
+"""Metrics summarised per parameter value."""
+
+MAX_LEVELS = 8
+"""A numeric parameter with more distinct values than this is binned into BINS quantile bins."""
+BINS = 5
+
+
+def _finite(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def pick_best_worst(
+    rows: list[dict[str, Any]],
+) -> tuple[dict[str, Any] | None, dict[str, Any] | None]:
+    """Best: the successful run with the lowest boundary_error_max; worst: the highest of all."""
+    scored = [r for r in rows if _finite(r.get("boundary_error_max"))]
+    good = [r for r in scored if r.get("success")]
+    best = min(good, key=lambda r: r["boundary_error_max"]) if good else None
+    worst = max(scored, key=lambda r: r["boundary_error_max"]) if scored else None
+    return best, worst
+
+
+def _label(v: Any) -> str:
+    if isinstance(v, float):
+        return f"{v:.4g}"
+    if isinstance(v, dict | list):
+        return json.dumps(v, separators=(",", ":"))
+    return str(v)
+
+
+def group_rows(rows: list[dict[str, Any]], key: str) -> list[tuple[str, list[dict[str, Any]]]]:
+    """Rows grouped by the value of `key`, in value order: (label, rows) per level.
+
+    Numeric parameters with more than MAX_LEVELS distinct values (sampled ones) are cut
+    into BINS quantile bins labelled `low–high`.
+    """
+    values = [r.get(key) for r in rows]
+    numeric = all(_finite(v) for v in values)
+    levels = sorted(set(values)) if numeric else list(dict.fromkeys(map(_label, values)))
+    if not numeric:
+        return [(lv, [r for r in rows if _label(r.get(key)) == lv]) for lv in levels]
+    if len(levels) <= MAX_LEVELS:
+        return [(_label(lv), [r for r in rows if r.get(key) == lv]) for lv in levels]
+    edges = np.quantile(np.asarray(values, dtype=float), np.linspace(0, 1, BINS + 1))
+    out = []
+    for i in range(BINS):
+        lo, hi = edges[i], edges[i + 1]
+        inside = [r for r in rows if lo <= r[key] < hi or (i == BINS - 1 and r[key] == hi)]
+        if inside:
+            out.append((f"{lo:.3g}–{hi:.3g}", inside))
+    return out
+
+
+def _stats(rows: list[dict[str, Any]], metric: str) -> tuple[float, float, float, int]:
+    """(median, q1, q3, count) of the finite values of `metric` (NaNs when none)."""
+    v = np.array([r[metric] for r in rows if _finite(r.get(metric))], dtype=float)
+    if len(v) == 0:
+        return math.nan, math.nan, math.nan, 0
+    q1, med, q3 = np.quantile(v, [0.25, 0.5, 0.75])
+    return float(med), float(q1), float(q3), len(v)
+
+
+def _rate(rows: list[dict[str, Any]]) -> float:
+    return sum(bool(r.get("success")) for r in rows) / len(rows) if rows else math.nan
+
+
+def _fmt(med: float, q1: float, q3: float, n: int, total: int) -> str:
+    if n == 0:
+        return "–"
+    text = f"{med:.3g} [{q1:.3g}, {q3:.3g}]"
+    return text if n == total else f"{text} (n={n})"
+
+
+def _slug(key: str) -> str:
+    return re.sub(r"[^A-Za-z0-9]+", "-", key).strip("-")
+
+
+def _figure(ncols: int, width: float, height: float) -> Any:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _parameter_figure(path: Path, key: str, groups: list[tuple[str, list[dict[str, Any]]]]) -> None:
+    fig = _figure(5, 15, 3)
+    axes = fig.subplots(1, 1 + len(MAIN_METRICS))
+    x = np.arange(len(groups))
+    labels = [g for g, _ in groups]
+    axes[0].plot(x, [_rate(rs) for _, rs in groups], "o-")
+    axes[0].set_ylim(-0.05, 1.05)
+    axes[0].set_title("success rate")
+    for ax, metric in zip(axes[1:], MAIN_METRICS, strict=True):
+        st = [_stats(rs, metric) for _, rs in groups]
+        med = np.array([s[0] for s in st])
+        lo = med - np.array([s[1] for s in st])
+        hi = np.array([s[2] for s in st]) - med
+        ax.errorbar(x, med, yerr=[lo, hi], fmt="o-", capsize=3)
+        ax.set_title(f"{metric} (median, IQR)", fontsize=9)
+    for ax in axes:
+        ax.set_xticks(x, labels, rotation=45 if len(groups) > 4 else 0, fontsize=8)
+        ax.set_xlabel(key, fontsize=8)
+        ax.grid(alpha=0.3)
+    fig.savefig(path, dpi=100)
+
+
+def _heatmap(path: Path, rows: list[dict[str, Any]], a: str, b: str) -> None:
+    ga, gb = group_rows(rows, a), group_rows(rows, b)
+    ids_a = [{r["run_id"] for r in rs} for _, rs in ga]
+    rate = np.full((len(gb), len(ga)), np.nan)
+    for j, (_, rs_b) in enumerate(gb):
+        for i, ids in enumerate(ids_a):
+            cell = [r for r in rs_b if r["run_id"] in ids]
+            if cell:
+                rate[j, i] = _rate(cell)
+    fig = _figure(1, 1.2 + 0.8 * len(ga), 1.0 + 0.6 * len(gb))
+    ax = fig.subplots()
+    im = ax.imshow(rate, origin="lower", vmin=0, vmax=1, cmap="viridis", aspect="auto")
+    for j in range(len(gb)):
+        for i in range(len(ga)):
+            if np.isfinite(rate[j, i]):
+                ax.text(
+                    i,
+                    j,
+                    f"{rate[j, i]:.2f}",
+                    ha="center",
+                    va="center",
+                    color="w" if rate[j, i] < 0.6 else "k",
+                    fontsize=8,
+                )
+    ax.set_xticks(range(len(ga)), [g for g, _ in ga], fontsize=8, rotation=45 if len(ga) > 4 else 0)
+    ax.set_yticks(range(len(gb)), [g for g, _ in gb], fontsize=8)
+    ax.set_xlabel(a)
+    ax.set_ylabel(b)
+    ax.set_title("success rate", fontsize=9)
+    fig.colorbar(im, ax=ax)
+    fig.savefig(path, dpi=100)
+
+
+def _run_line(row: dict[str, Any], param_keys: list[str], videos: dict[str, str]) -> str:
+    params = ", ".join(f"{k} = {_label(row.get(k))}" for k in param_keys)
+    text = (
+        f"`{row['run_id']}` (seed {row.get('seed')}{', ' + params if params else ''}): "
+        f"boundary_error_max {row['boundary_error_max']:.3g}, status {row.get('status')}"
+    )
+    video = videos.get(row["run_id"])
+    if video:
+        text += f" — {video}" if video.startswith("(") else f" — [video]({video})"
+    return text
+
+
+def write_summary(
+    out_dir: Path,
+    rows: list[dict[str, Any]],
+    param_keys: list[str],
+    *,
+    title: str,
+    total: int,
+    best: dict[str, Any] | None,
+    worst: dict[str, Any] | None,
+    videos: dict[str, str] | None = None,
+) -> Path:
+    """Write summary.md and its PNGs into out_dir; return the summary path."""
+    videos = videos or {}
+    n = len(rows)
+    statuses: dict[str, int] = {}
+    for r in rows:
+        statuses[str(r.get("status"))] = statuses.get(str(r.get("status")), 0) + 1
+    ok = sum(bool(r.get("success")) for r in rows)
+    lines = [f"# Sweep {title}", ""]
+    if n:
+        incomplete = "" if n == total else " (incomplete: run the sweep again to resume)"
+        lines.append(f"{n} of {total} runs finished{incomplete}; {ok} succeeded ({ok / n:.0%}).")
+        lines.append("Status: " + ", ".join(f"{k} {v}" for k, v in sorted(statuses.items())) + ".")
+    else:
+        lines.append(f"0 of {total} runs finished.")
+    lines += [
+        "",
+        "Table: `results.csv` (one row per run). Medians with [25 %, 75 %] quantiles;",
+        "(n=k) when only k runs of the group have the metric (e.g. converged).",
+        "",
+    ]
+    figures: list[Path] = []
+    for key in param_keys:
+        groups = group_rows(rows, key) if rows else []
+        if not groups:
+            continue
+        lines += [
+            f"## {key}",
+            "",
+            "| " + " | ".join([key, "runs", "success", *MAIN_METRICS]) + " |",
+            "|" + "---|" * (3 + len(MAIN_METRICS)),
+        ]
+        for label, rs in groups:
+            cells = [label, str(len(rs)), f"{_rate(rs):.0%}"]
+            cells += [_fmt(*_stats(rs, m), len(rs)) for m in MAIN_METRICS]
+            lines.append("| " + " | ".join(cells) + " |")
+        png = out_dir / f"param-{_slug(key)}.png"
+        _parameter_figure(png, key, groups)
+        figures.append(png)
+        lines += ["", f"![{key}]({png.name})", ""]
+    if len(param_keys) >= 2 and rows:
+        lines += ["## Success rate by pairs of parameters", ""]
+        for i, a in enumerate(param_keys):
+            for b in param_keys[i + 1 :]:
+                png = out_dir / f"heatmap-{_slug(a)}--{_slug(b)}.png"
+                _heatmap(png, rows, a, b)
+                figures.append(png)
+                lines += [f"![{a} × {b}]({png.name})", ""]
+    lines += ["## Best and worst runs", ""]
+    lines.append(
+        "- best (lowest boundary_error_max among successful runs): "
+        + (_run_line(best, param_keys, videos) if best else "none succeeded")
+    )
+    lines.append(
+        "- worst (highest boundary_error_max of all runs): "
+        + (_run_line(worst, param_keys, videos) if worst else "no run has the metric")
+    )
+    errors = [r for r in rows if r.get("status") != "completed"]
+    if errors:
+        lines += ["", "## Runs that did not complete", ""]
+        for r in errors[:20]:
+            params = ", ".join(f"{k} = {_label(r.get(k))}" for k in param_keys)
+            lines.append(
+                f"- `{r['run_id']}` (seed {r.get('seed')}, {params}): {r.get('status')}: "
+                f"{r.get('error') or r.get('reason')}"
+            )
+        if len(errors) > 20:
+            lines.append(f"- … and {len(errors) - 20} more (see results.csv)")
+    path = out_dir / "summary.md"
+    path.write_text("\n".join(lines).rstrip() + "\n")
+    return path

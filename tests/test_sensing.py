@@ -1,0 +1,70 @@
+import numpy as np
+import pytest
+
+from swarm_pymunk.control import Controller
+from swarm_pymunk.scenario import load_scenario
+from swarm_pymunk.sensing import Sensor
+from swarm_pymunk.shapes import Star
+
+
+def test_pairs_within_range_sorted_and_exact():
+    rng = np.random.default_rng(1)
+    q = rng.uniform(0, 20, (200, 2))
+    s = Sensor(3.0).sense(q)
+    d = np.linalg.norm(q[:, None] - q[None], axis=2)
+    expected = {(i, j) for i in range(200) for j in range(200) if i != j and d[i, j] < 3.0}
+    assert set(zip(s.src.tolist(), s.dst.tolist(), strict=True)) == expected
+    assert np.all(np.diff(s.keys) > 0)
+    np.testing.assert_array_equal(s.rel, q[s.src] - q[s.dst])
+
+
+def test_noise_and_dropout_statistics():
+    rng = np.random.default_rng(2)
+    q = rng.uniform(0, 30, (400, 2))
+    clean = Sensor(4.0).sense(q)
+    noisy = Sensor(4.0, noise_std=0.1, seed=5).sense(q, tick=3)
+    err = noisy.rel - clean.rel
+    assert err.std() == pytest.approx(0.1, rel=0.1)
+    assert abs(err.mean()) < 0.01
+    dropped = Sensor(4.0, dropout=0.3, seed=5).sense(q, tick=3)
+    assert len(dropped.src) / len(clean.src) == pytest.approx(0.7, abs=0.04)
+    again = Sensor(4.0, noise_std=0.1, seed=5).sense(q, tick=3)
+    np.testing.assert_array_equal(again.rel, noisy.rel)
+    other_tick = Sensor(4.0, noise_std=0.1, seed=5).sense(q, tick=4)
+    assert not np.array_equal(other_tick.rel, noisy.rel)
+
+
+@pytest.mark.parametrize("noise,dropout", [(0.0, 0.0), (0.05, 0.2)])
+def test_locality_moving_an_unsensed_robot_never_changes_u_i(noise, dropout):
+    sc = load_scenario(
+        {
+            "robots": {"count": 60, "start": {"kind": "ring", "radius": 5}},
+            "shape": {"kind": "star", "radius": 14},
+            "sensing": {"noise_std": noise, "dropout": dropout},
+            "control": {"interactions": [{"kind": "repulsion", "range": 2.0},
+                                          {"kind": "proximity", "range": 6.0, "graph": "ring"}]},
+        }
+    )
+    rng = np.random.default_rng(3)
+    q = rng.uniform(-15, 15, (60, 2))
+    v = rng.normal(size=(60, 2))
+    edges = np.column_stack([np.arange(60), (np.arange(60) + 1) % 60])
+    ctl = Controller(sc.control, edges, 60)
+    sensor = Sensor(6.0, noise, dropout, seed=9)
+    shape = Star((0, 0), 14, 0.2, 5)
+    u0 = ctl(q, v, sensor.sense(q, tick=7), shape).u
+    d = np.linalg.norm(q - q[0], axis=1)
+    far = np.flatnonzero(d > 6.0)
+    assert len(far) > 20
+    for k in far[:15]:
+        moved = q.copy()
+        # move k anywhere that is still out of robot 0's range (and shuffles everyone else's pairs)
+        moved[k] = q[0] + (7.0 + rng.uniform(0, 10)) * np.array([np.cos(k), np.sin(k)])
+        u1 = ctl(moved, v, sensor.sense(moved, tick=7), shape).u
+        assert u1[0].tobytes() == u0[0].tobytes()
+    # and a sensed robot does change u_0
+    a, b = q.copy(), q.copy()
+    a[far[0]] = q[0] + [1.0, 0.0]
+    b[far[0]] = q[0] + [1.1, 0.0]
+    assert not np.array_equal(ctl(a, v, sensor.sense(a, tick=7), shape).u[0],
+                              ctl(b, v, sensor.sense(b, tick=7), shape).u[0])
