@@ -65,15 +65,22 @@ def plot_shapes(
     return out
 
 
+def _plot_box(shape: Shape) -> tuple[float, float, float, float]:
+    """The shape's bounds, widened to its constraint points (the far frame ring left out)."""
+    boxes = [shape.bounds] + [p.constraint_box for p in _fitted_parts(shape)]
+    b = np.array(boxes)
+    return (b[:, 0].min(), b[:, 1].min(), b[:, 2].max(), b[:, 3].max())
+
+
 def _aspect(shape: Shape) -> float:
-    x0, y0, x1, y1 = shape.bounds
+    x0, y0, x1, y1 = _plot_box(shape)
     return (y1 - y0 + 1e-9) / (x1 - x0 + 1e-9)
 
 
 def _draw(ax, fig, shape: Shape, title: str | None, resolution: int) -> None:  # noqa: ANN001
     from matplotlib.colors import PowerNorm
 
-    x0, y0, x1, y1 = shape.bounds
+    x0, y0, x1, y1 = _plot_box(shape)
     pad = _PAD * max(x1 - x0, y1 - y0)
     x0, y0, x1, y1 = x0 - pad, y0 - pad, x1 + pad, y1 + pad
     nx = resolution
@@ -103,7 +110,7 @@ def _draw(ax, fig, shape: Shape, title: str | None, resolution: int) -> None:  #
     ax.set_ylabel("y (m)")
     if title:
         ax.set_title(title)
-    fig.colorbar(im, ax=ax, shrink=0.8, label="f = s²  (m²)")
+    fig.colorbar(im, ax=ax, fraction=0.046, pad=0.04, label="f = s²  (m²)")
 
 
 def _mark_constraints(ax, shape: Shape) -> None:  # noqa: ANN001

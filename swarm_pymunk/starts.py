@@ -69,10 +69,19 @@ def _hex_cluster(
 def _uniform(n: int, box, spacing: float, rng: np.random.Generator) -> np.ndarray:  # noqa: ANN001
     """Greedy rejection sampling (setup only) with a cell hash; deterministic for the rng."""
     x0, y0, x1, y1 = box
+    # hexagonal packing of discs of diameter `spacing` bounds what can fit at all
+    fit = (x1 - x0 + spacing) * (y1 - y0 + spacing) / (spacing * spacing * math.sqrt(3) / 2)
+    if n > fit:
+        raise ValueError(
+            f"cannot place {n} robots {spacing:g} m apart in box {list(box)}: at most about "
+            f"{int(fit)} fit"
+        )
     cells: dict[tuple[int, int], list[int]] = {}
     pts: list[tuple[float, float]] = []
     s2 = spacing * spacing
+    stalled = 0
     for _ in range(200):
+        before = len(pts)
         cand = rng.uniform((x0, y0), (x1, y1), size=(max(4 * (n - len(pts)), 16), 2))
         for cx, cy in cand.tolist():
             key = (int(cx // spacing), int(cy // spacing))
@@ -89,6 +98,9 @@ def _uniform(n: int, box, spacing: float, rng: np.random.Generator) -> np.ndarra
                 pts.append((cx, cy))
                 if len(pts) == n:
                     return np.asarray(pts)
+        stalled = stalled + 1 if len(pts) == before else 0
+        if stalled >= 3:
+            break
     raise ValueError(
         f"cannot place {n} robots {spacing:g} m apart in box {list(box)} (placed {len(pts)})"
     )

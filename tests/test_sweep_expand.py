@@ -93,7 +93,12 @@ def test_seeds_count_list_and_default(base: Path) -> None:
 
 def test_duration_and_fixed_overrides_apply_to_every_run(base: Path) -> None:
     runs = expand(
-        _spec(base, parameters={"robots.mass": [1, 2]}, duration=0.5, overrides={"control.damping": 3.0})
+        _spec(
+            base,
+            parameters={"robots.mass": [1, 2]},
+            duration=0.5,
+            overrides={"control.damping": 3.0},
+        )
     )
     for r in runs:
         data = _resolved(r)
@@ -209,48 +214,91 @@ def test_scenario_warnings_are_reported_once(base: Path) -> None:
 
 BAD = [
     ({"parameters": {"robots.mas": [1.0]}}, "parameters.robots.mas", "did you mean 'mass'"),
-    ({"parameters": {"control.interactions.3.range": [1.0]}}, "parameters.control.interactions.3",
-     "out of range"),
-    ({"parameters": {"control.interactions.x.range": [1.0]}}, "parameters.control.interactions.x",
-     "list index"),
+    (
+        {"parameters": {"control.interactions.3.range": [1.0]}},
+        "parameters.control.interactions.3",
+        "out of range",
+    ),
+    (
+        {"parameters": {"control.interactions.x.range": [1.0]}},
+        "parameters.control.interactions.x",
+        "list index",
+    ),
     ({"parameters": {"duration.x": [1.0]}}, "parameters.duration.x", "plain value"),
     ({"parameters": {"robots.mass": []}}, "parameters.robots.mass", "non-empty"),
     ({"parameters": {"robots.mass": 2.0}}, "parameters.robots.mass", "expected a list"),
     ({"parameters": {"robots.mass": [1.0, 1.0]}}, "parameters.robots.mass", "duplicate"),
     ({"parameters": {"robots.mass": [1, 1.0]}}, "parameters", "same scenario"),
-    ({"parameters": {"robots.mass": {"linspace": [0, 1, 0]}}}, "parameters.robots.mass.linspace",
-     "positive integer n"),
-    ({"parameters": {"robots.mass": {"logspace": [0, 1]}}}, "parameters.robots.mass.logspace",
-     "[start, stop, n]"),
-    ({"parameters": {"robots.mass": {"range": [0, 1, 2]}}}, "parameters.robots.mass",
-     "expected a list"),
+    (
+        {"parameters": {"robots.mass": {"linspace": [0, 1, 0]}}},
+        "parameters.robots.mass.linspace",
+        "positive integer n",
+    ),
+    (
+        {"parameters": {"robots.mass": {"logspace": [0, 1]}}},
+        "parameters.robots.mass.logspace",
+        "[start, stop, n]",
+    ),
+    (
+        {"parameters": {"robots.mass": {"range": [0, 1, 2]}}},
+        "parameters.robots.mass",
+        "expected a list",
+    ),
     ({"parameters": {"robots.mass": [-1.0, 1.0]}}, "parameters.robots.mass", "expected values > 0"),
     ({"parameters": {"seed": [1, 2]}}, "parameters.seed", "seeds:"),
     ({"parameters": {"control.substeps": [0, 1]}}, "parameters.control.substeps", "positive"),
-    ({"sample": {"method": "latin", "n": 0, "ranges": {"robots.mass": [1, 2]}}}, "sample.n",
-     "greater than 0"),
-    ({"sample": {"method": "latn", "n": 3, "ranges": {"robots.mass": [1, 2]}}}, "sample.method",
-     "'latin'"),
-    ({"sample": {"method": "latin", "n": 3, "ranges": {"robots.mass": [2, 1]}}},
-     "sample.ranges.robots.mass", "low < high"),
-    ({"sample": {"method": "random", "n": 3, "ranges": {"robots.mss": [1, 2]}}},
-     "sample.ranges.robots.mss", "did you mean 'mass'"),
+    (
+        {"sample": {"method": "latin", "n": 0, "ranges": {"robots.mass": [1, 2]}}},
+        "sample.n",
+        "greater than 0",
+    ),
+    (
+        {"sample": {"method": "latn", "n": 3, "ranges": {"robots.mass": [1, 2]}}},
+        "sample.method",
+        "'latin'",
+    ),
+    (
+        {"sample": {"method": "latin", "n": 3, "ranges": {"robots.mass": [2, 1]}}},
+        "sample.ranges.robots.mass",
+        "low < high",
+    ),
+    (
+        {"sample": {"method": "random", "n": 3, "ranges": {"robots.mss": [1, 2]}}},
+        "sample.ranges.robots.mss",
+        "did you mean 'mass'",
+    ),
     ({"sample": {"method": "random", "n": 3, "ranges": {}}}, "sample.ranges", "at least one"),
-    ({"parameters": {"robots.mass": [1]}, "sample": {"method": "random", "n": 2,
-      "ranges": {"robots.mass": [1, 2]}}}, "parameters.robots.mass", "sample.ranges"),
+    (
+        {
+            "parameters": {"robots.mass": [1]},
+            "sample": {"method": "random", "n": 2, "ranges": {"robots.mass": [1, 2]}},
+        },
+        "parameters.robots.mass",
+        "sample.ranges",
+    ),
     ({"seeds": 0}, "seeds", "positive count"),
     ({"seeds": []}, "seeds", "non-empty"),
     ({"seeds": [1, 1]}, "seeds", "duplicate"),
-    ({"success": {"boundary_eror_max": {"max": 0.1}}}, "success.boundary_eror_max",
-     "did you mean 'boundary_error_max'"),
-    ({"success": {"min_separation": {"mn": 0.1}}}, "success.min_separation.mn", "did you mean 'min'"),
+    (
+        {"success": {"boundary_eror_max": {"max": 0.1}}},
+        "success.boundary_eror_max",
+        "did you mean 'boundary_error_max'",
+    ),
+    (
+        {"success": {"min_separation": {"mn": 0.1}}},
+        "success.min_separation.mn",
+        "did you mean 'min'",
+    ),
     ({"success": {"min_separation": {}}}, "success.min_separation", "'min' and/or 'max'"),
     ({"keep": "everything"}, "keep", "'metrics' or 'trajectories'"),
     ({"videos": "some"}, "videos", "expected"),
     ({"paramters": {}}, "paramters", "did you mean 'parameters'"),
     ({"duration": -1}, "duration", "greater than 0"),
-    ({"overrides": {"robots.mass": 2}, "parameters": {"robots.mass": [1]}}, "overrides.robots.mass",
-     "either fixed or swept"),
+    (
+        {"overrides": {"robots.mass": 2}, "parameters": {"robots.mass": [1]}},
+        "overrides.robots.mass",
+        "either fixed or swept",
+    ),
 ]
 
 
@@ -291,7 +339,9 @@ def test_errors_from_a_file_name_the_line(tmp_path: Path, base: Path) -> None:
         f"{sweep}: parameters.robots.fricton (line 4): not a key of the base scenario; "
         "did you mean 'friction'?"
     )
-    sweep.write_text("base: tiny.yaml\nseeds: 2\nsample: {method: latin, n: -3, ranges: {robots.mass: [1, 2]}}\n")
+    sweep.write_text(
+        "base: tiny.yaml\nseeds: 2\nsample: {method: latin, n: -3, ranges: {robots.mass: [1, 2]}}\n"
+    )
     with pytest.raises(SweepError, match=r"sample.n \(line 3\)"):
         load_sweep(sweep)
     sweep.write_text("base: tiny.yaml\nparameters:\n  robots.mass: [1\n")

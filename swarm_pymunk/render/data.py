@@ -70,6 +70,16 @@ class ShapeCache:
         return shapes[min(max(int(k), 0), len(shapes) - 1)]
 
 
+def ring_radius(scenario) -> float:  # noqa: ANN001 - Scenario
+    """Radius of the circles drawn around robots, m.
+
+    δ (the repulsion range) as in the paper's Fig. 4, else the sensing range; 0 when there
+    is neither.
+    """
+    reps = [float(ix.range) for ix in scenario.control.interactions if ix.kind == "repulsion"]
+    return max(reps) if reps else float(scenario.sensing_range)
+
+
 def obstacle_bounds(obstacle) -> Box:  # noqa: ANN001 - an obstacle block
     """Axis-aligned bounds of a box, circle, segment or polygon obstacle, m."""
     match obstacle.kind:
@@ -111,7 +121,12 @@ def scene_bounds(result, shapes: ShapeCache) -> Box:  # noqa: ANN001 - Result
     if finite.any():
         pts = pos[finite]
         r = float(np.max(robot_radii(result)))
-        robots = (pts[:, 0].min() - r, pts[:, 1].min() - r, pts[:, 0].max() + r, pts[:, 1].max() + r)
+        robots = (
+            pts[:, 0].min() - r,
+            pts[:, 1].min() - r,
+            pts[:, 0].max() + r,
+            pts[:, 1].max() + r,
+        )
         tx0, ty0, tx1, ty1 = target
         span = max(tx1 - tx0, ty1 - ty0)
         lim = (tx0 - span, ty0 - span, tx1 + span, ty1 + span)

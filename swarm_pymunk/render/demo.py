@@ -97,9 +97,10 @@ def demo_result(
     d0 = start - target
     ang = swirl[None, :] * (1.0 - decay)
     c, s = np.cos(ang), np.sin(ang)
-    rel = np.stack(
-        [c * d0[:, 0] - s * d0[:, 1], s * d0[:, 0] + c * d0[:, 1]], axis=-1
-    ) * decay[..., None]
+    rel = (
+        np.stack([c * d0[:, 0] - s * d0[:, 1], s * d0[:, 0] + c * d0[:, 1]], axis=-1)
+        * decay[..., None]
+    )
     positions = target[None] + rel
     velocities = np.gradient(positions, times, axis=0).astype(np.float32)
     alive = np.ones((t_count, n), dtype=bool)

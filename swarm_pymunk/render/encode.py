@@ -144,7 +144,9 @@ class FfmpegPipe:
             )
         except OSError as exc:
             self._log.close()
-            raise RenderError(f"{purpose} needs ffmpeg, which failed to start: {exc}; {_INSTALL}") from None
+            raise RenderError(
+                f"{purpose} needs ffmpeg, which failed to start: {exc}; {_INSTALL}"
+            ) from None
 
     def write(self, frame: np.ndarray) -> None:
         """Send one frame, (height, width, channels) uint8."""

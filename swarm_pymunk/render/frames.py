@@ -13,6 +13,7 @@ import numpy as np
 
 from swarm_pymunk.render.data import (
     ShapeCache,
+    ring_radius,
     robot_radii,
     scene_bounds,
     shape_indices,
@@ -21,6 +22,7 @@ from swarm_pymunk.render.glyphs import atlas
 from swarm_pymunk.render.raster import Canvas
 from swarm_pymunk.render.static import static_layer
 from swarm_pymunk.render.style import Style, robot_palette
+from swarm_pymunk.render.trails import Trails
 from swarm_pymunk.render.view import Box, View, exact_view, fit_view
 from swarm_pymunk.shapes.base import boundary_distance
 
@@ -28,7 +30,6 @@ LAYERS = ("robots", "trails", "boundary", "edges", "sensing", "heatmap", "hud", 
 """Layer names of `render.show`."""
 
 COLOR_BY = ("state", "robot")
-_MAX_TRAIL_POINTS = 48  # saved frames per trail; longer trails are subsampled evenly
 
 
 def check_layers(show: Iterable[str]) -> frozenset[str]:
@@ -52,7 +53,7 @@ class FrameRenderer:
             default: fitted to the arena, or to targets, obstacles and robots.
         color_by: 'state' (blue on ∂S within metrics.tolerance, orange off it) or 'robot'
             (a hue per robot, trails too).
-        style: colours and widths; default `Style.for_height(height)`.
+        style: colours and widths; default `Style.for_frame(height, N)`.
     """
 
     def __init__(
@@ -81,7 +82,7 @@ class FrameRenderer:
             self.view: View = exact_view(bounds, width, height)
         else:
             self.view = fit_view(scene_bounds(result, self.shapes), width, height)
-        self.style = style if style is not None else Style.for_height(height)
+        self.style = style if style is not None else Style.for_frame(height, result.n_robots)
         self.canvas = Canvas(width, height)
         self.times = np.asarray(result.times, dtype=float)
         self.positions = result.positions
@@ -91,7 +92,7 @@ class FrameRenderer:
         self.n = int(self.positions.shape[1])
         self.palette = robot_palette(self.n)
         self.tolerance = float(scenario.metrics.tolerance)
-        self.sensing_range = float(scenario.sensing_range)
+        self.ring_radius = ring_radius(scenario)
         self.edges = np.asarray(result.edges, dtype=np.int64).reshape(-1, 2)
         prox = [ix for ix in scenario.control.interactions if ix.kind == "proximity"]
         rep = [ix for ix in scenario.control.interactions if ix.kind == "repulsion"]
@@ -100,6 +101,19 @@ class FrameRenderer:
         self.delta = max((float(ix.range) for ix in rep), default=None)
         self._static: dict[int, np.ndarray] = {}
         self._atlas = atlas(self.style.font_px) if "hud" in self.show else None
+        self._trails = None
+        if "trails" in self.show and self.trails > 0:
+            self._trails = Trails(
+                self.canvas,
+                self.view,
+                self.times,
+                self.positions,
+                self.trails,
+                self.style.trail_width,
+                self.style.trail_alpha,
+                self.palette if color_by == "robot" else None,
+                self.style.trail,
+            )
 
     # ------------------------------------------------------------ public
 
@@ -137,15 +151,19 @@ class FrameRenderer:
         dist = np.full(self.n, np.nan)
         if alive.any():
             dist[alive] = boundary_distance(shape, pos[alive])
-        if "trails" in self.show and self.trails > 0:
-            self._draw_trails(k)
+        if self._trails is not None:
+            self._trails.draw(k)
         if "edges" in self.show:
             self._draw_edges(pos, alive)
         px = self.view.to_pixel(pos[alive])
-        if "sensing" in self.show and self.sensing_range > 0:
+        if "sensing" in self.show and self.ring_radius > 0:
             s = self.style
             self.canvas.rings(
-                px, self.sensing_range * self.view.scale, s.sensing_width, s.sensing, s.sensing_alpha
+                px,
+                self.ring_radius * self.view.scale,
+                s.sensing_width,
+                s.sensing,
+                s.sensing_alpha,
             )
         if "robots" in self.show:
             self._draw_robots(px, np.flatnonzero(alive), dist[alive])
@@ -185,26 +203,6 @@ class FrameRenderer:
             outline=fill * 0.55 if outlined else None,
             outline_width=s.outline_width if outlined else 0.0,
         )
-
-    def _draw_trails(self, k: int) -> None:
-        t = self.times
-        j0 = int(np.searchsorted(t, t[k] - self.trails - 1e-9, side="left"))
-        if k - j0 < 1:
-            return
-        idx = np.arange(j0, k + 1)
-        if idx.size > _MAX_TRAIL_POINTS:
-            idx = np.unique(np.rint(np.linspace(j0, k, _MAX_TRAIL_POINTS)).astype(np.int64))
-        pts = self.view.to_pixel(np.asarray(self.positions[idx], dtype=float))  # (L, N, 2)
-        a = pts[:-1].reshape(-1, 2)
-        b = pts[1:].reshape(-1, 2)
-        age = t[k] - t[idx[1:]]  # (L-1,) s, at the newer end of each segment
-        fade = np.clip(1.0 - age / self.trails, 0.0, 1.0) * self.style.trail_alpha
-        alpha = np.repeat(fade, self.n)
-        if self.color_by == "robot":
-            colour = np.tile(self.palette, (len(idx) - 1, 1))
-        else:
-            colour = np.asarray(self.style.trail, dtype=np.float32)
-        self.canvas.strokes(a, b, self.style.trail_width, colour, alpha)
 
     def _draw_edges(self, pos: np.ndarray, alive: np.ndarray) -> None:
         s = self.style
@@ -269,16 +267,17 @@ class FrameRenderer:
         masks = [glyphs.render(line) for line in lines]
         w = max(m.shape[1] for m in masks) + 2 * pad
         h = glyphs.cell_h * len(masks) + 2 * pad
-        self.canvas.rect(0, 0, w, h, s.hud_panel, 0.82)
+        o = pad  # panel offset from the frame's corner
+        self.canvas.rect(o, o, o + w, o + h, s.hud_panel, 0.82)
         for row, m in enumerate(masks):
-            self.canvas.mask(m, pad, pad + row * glyphs.cell_h, s.hud_text)
+            self.canvas.mask(m, o + pad, o + pad + row * glyphs.cell_h, s.hud_text)
         if self.color_by == "state":
             # Colour keys in the blank cells before "on" and "off".
             row = len(lines) - 1 - (n_shapes > 1)
             key_line = lines[row]
-            cy = pad + (row + 0.55) * glyphs.cell_h
+            cy = o + pad + (row + 0.55) * glyphs.cell_h
             cw = glyphs.cell_w
-            xs = [pad + (key_line.index("on") - 1.0) * cw, pad + (key_line.index("off") - 1.0) * cw]
+            xs = [o + pad + (key_line.index(word) - 1.0) * cw for word in ("on", "off")]
             centres = np.array([[xs[0], cy], [xs[1], cy]])
             cols = np.array([s.on_boundary, s.off_boundary], dtype=np.float32)
             self.canvas.discs(centres, np.full(2, 0.3 * glyphs.cell_h), cols)

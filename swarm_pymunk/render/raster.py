@@ -209,43 +209,45 @@ class Canvas:
         rgb = np.asarray(colour, dtype=np.float32)
         self.composite(pixels, cov * alpha, lambda win: np.broadcast_to(rgb, (len(win), 3)))
 
-    def strokes(
+    def stroke_samples(
         self,
         a: np.ndarray,
         b: np.ndarray,
         width: float,
-        colour: np.ndarray,
         alpha: np.ndarray | float = 1.0,
         spacing: float | None = None,
-    ) -> None:
-        """Thin anti-aliased lines by splatting: fast, for trails and graph edges.
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Splat line segments: the (pixel, weight) elements that `strokes` sums.
 
         Each segment is sampled every `spacing` px; every sample adds a separable tent of
         half-width h = max(width, 1) px, weighted so that a line's cross-section is a tent
         of full width at half maximum `width` with peak opacity min(width, 1) · alpha.
-        Overlaps add up (clipped at opaque), as ink would; colours mix by weight.
 
         Args:
             a: (S, 2) start points, continuous pixel coordinates.
             b: (S, 2) end points.
             width: line width, px.
-            colour: (S, 3) or (3,) RGB 0..255.
             alpha: (S,) or scalar opacity.
             spacing: sample spacing along the line, px; default 0.7 h (1 px for h = 1,
                 where the bilinear tent is a partition of unity).
+
+        Returns:
+            pixels (E,) int64 flat indices (may repeat), weights (E,) float (summed, they
+            give coverage), and the segment (E,) int64 index into `a` of each element.
         """
         a = np.asarray(a, dtype=np.float64)
         b = np.asarray(b, dtype=np.float64)
-        if len(a) == 0:
-            return
         n = len(a)
+        empty = (np.zeros(0, np.int64), np.zeros(0), np.zeros(0, np.int64))
+        if n == 0:
+            return empty
         ok = np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
         ok &= self._segment_visible(a, b, width)
         alpha_s = np.broadcast_to(np.asarray(alpha, dtype=np.float64), (n,))
         ok &= alpha_s > 0
         seg = np.flatnonzero(ok)
         if seg.size == 0:
-            return
+            return empty
         a, b = a[seg], b[seg]
         h = max(float(width), 1.0)
         if spacing is None:
@@ -264,6 +266,32 @@ class Canvas:
         else:
             pix, w = self._tent_taps(p, weight, h)
             taps2 = int(np.ceil(2.0 * h)) ** 2
+        return pix, w, np.repeat(seg[owner], taps2)
+
+    def strokes(
+        self,
+        a: np.ndarray,
+        b: np.ndarray,
+        width: float,
+        colour: np.ndarray,
+        alpha: np.ndarray | float = 1.0,
+        spacing: float | None = None,
+    ) -> None:
+        """Thin anti-aliased lines by splatting (`stroke_samples`): for graph edges.
+
+        Overlaps add up (clipped at opaque), as ink would; colours mix by weight.
+
+        Args:
+            a: (S, 2) start points, continuous pixel coordinates.
+            b: (S, 2) end points.
+            width: line width, px.
+            colour: (S, 3) or (3,) RGB 0..255.
+            alpha: (S,) or scalar opacity.
+            spacing: sample spacing along the line, px (see `stroke_samples`).
+        """
+        pix, w, who = self.stroke_samples(a, b, width, alpha, spacing)
+        if pix.size == 0:
+            return
         npx = self.width * self.height
         cover = np.bincount(pix, weights=w, minlength=npx)
         touched = np.flatnonzero(cover > 0.5 / _ALPHA_LEVELS)
@@ -272,15 +300,11 @@ class Canvas:
         a_px = np.minimum(cover[touched], 1.0).astype(np.float32)[:, None]
         colour = np.asarray(colour, dtype=np.float64)
         if colour.ndim == 2:
-            col = colour[seg][owner]
-            rgb = np.column_stack(
-                [
-                    np.bincount(pix, weights=w * np.repeat(col[:, c], taps2), minlength=npx)[
-                        touched
-                    ]
-                    for c in range(3)
-                ]
-            ) / cover[touched][:, None]
+            col = colour[who]
+            sums = [
+                np.bincount(pix, weights=w * col[:, c], minlength=npx)[touched] for c in range(3)
+            ]
+            rgb = np.column_stack(sums) / cover[touched][:, None]
         else:
             rgb = colour[None, :]
         self._blend(touched, rgb, a_px)
@@ -326,7 +350,9 @@ class Canvas:
         m = 0.5 * width + 2.0
         lo = np.minimum(a, b) - m
         hi = np.maximum(a, b) + m
-        return (hi[:, 0] >= 0) & (lo[:, 0] <= self.width) & (hi[:, 1] >= 0) & (lo[:, 1] <= self.height)
+        return (
+            (hi[:, 0] >= 0) & (lo[:, 0] <= self.width) & (hi[:, 1] >= 0) & (lo[:, 1] <= self.height)
+        )
 
     # ------------------------------------------------------------ overlays
 

@@ -41,12 +41,17 @@ class Style:
     font_px: int = 14
 
     @classmethod
-    def for_height(cls, height: int) -> Style:
-        """The default style with widths and font scaled for a frame `height` px tall."""
+    def for_frame(cls, height: int, n_robots: int = 0) -> Style:
+        """The default style with widths and font scaled for a frame `height` px tall.
+
+        Crowds (more than 250 robots) get 1 px trails: less clutter, and the fast
+        bilinear path of `Canvas.strokes`.
+        """
         k = max(height / 720.0, 0.35)
+        trail = 1.4 if n_robots <= 250 else 1.0
         return cls(
             boundary_width=max(2.0 * k, 1.2),
-            trail_width=max(1.4 * k, 1.0),
+            trail_width=max(trail * k, 1.0),
             edge_width=max(1.0 * k, 0.8),
             sensing_width=max(1.0 * k, 0.8),
             outline_width=max(1.0 * k, 0.8),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import os
 import tempfile
 from collections.abc import Iterable
@@ -10,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from swarm_pymunk.render.data import frame_indices
-from swarm_pymunk.render.encode import gif_pipe, make_palette, mp4_pipe
+from swarm_pymunk.render.encode import ffmpeg_exe, gif_pipe, make_palette, mp4_pipe
 from swarm_pymunk.render.errors import RenderError
 from swarm_pymunk.render.frames import FrameRenderer
 from swarm_pymunk.render.view import Box
@@ -29,7 +30,8 @@ def video_settings(
     """The fps and (width, height) px a video of `kind` ('mp4' | 'gif') will use.
 
     MP4: `render.fps` and `render.size`, sizes rounded down to even numbers (yuv420p).
-    GIF: at most 15 fps and 480 px wide unless given explicitly.
+    GIF: at most 15 fps and 480 px wide unless given explicitly; the rate is lowered to
+    100/n fps (GIF delays are whole centiseconds), e.g. 30 -> 25 and 15 -> 14.3.
     """
     render = result.scenario.render
     if kind == "mp4":
@@ -41,10 +43,10 @@ def video_settings(
             w, h = render.size
             k = min(1.0, GIF_MAX_WIDTH / w)
             size = (max(int(round(w * k)), 2), max(int(round(h * k)), 2))
-        return float(fps if fps is not None else min(render.fps, GIF_MAX_FPS)), (
-            int(size[0]),
-            int(size[1]),
-        )
+        wanted = float(fps if fps is not None else min(render.fps, GIF_MAX_FPS))
+        # GIF frame delays are whole centiseconds: use the nearest rate 100/n below.
+        gif_fps = 100.0 / math.ceil(100.0 / wanted - 1e-9)
+        return gif_fps, (int(size[0]), int(size[1]))
     raise ValueError(f"video: expected 'mp4' or 'gif', got {kind!r}")
 
 
@@ -90,6 +92,7 @@ def render_video(
     kind = path.suffix.lower().lstrip(".")
     if kind not in ("mp4", "gif"):
         raise RenderError(f"video: unknown format {path.suffix!r} of {path}; expected .mp4 or .gif")
+    ffmpeg_exe(kind.upper(), "libx264" if kind == "mp4" else "gif")  # fail before drawing
     fps, (width, height) = video_settings(result, kind, fps, size)
     speed = float(speed if speed is not None else result.scenario.render.speed)
     if not (fps > 0 and speed > 0):
@@ -105,15 +108,20 @@ def render_video(
         samples = [renderer.render(int(indices[p])).copy() for p in picks]
         palette = make_palette(samples, Path(tmp) / "palette.png")
         del samples
-        return _encode(renderer, indices, gif_pipe(path, width, height, fps, palette, channels=4), progress)
+        return _encode(
+            renderer, indices, gif_pipe(path, width, height, fps, palette, channels=4), progress
+        )
 
 
 def _encode(renderer: FrameRenderer, indices: np.ndarray, pipe, progress: bool) -> Path:  # noqa: ANN001
     from tqdm.auto import tqdm
 
-    with pipe, tqdm(
-        total=len(indices), disable=not progress, unit="frame", desc=f"render {pipe.path.name}"
-    ) as bar:
+    with (
+        pipe,
+        tqdm(
+            total=len(indices), disable=not progress, unit="frame", desc=f"render {pipe.path.name}"
+        ) as bar,
+    ):
         for i in indices:
             pipe.write(renderer.render_rgbx(int(i)))
             bar.update()

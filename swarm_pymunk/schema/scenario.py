@@ -267,7 +267,9 @@ Start = Annotated[
 class Robots(Model):
     """The swarm: pymunk circular bodies."""
 
-    count: PositiveInt = Field(description="Number of robots N.")
+    count: Annotated[int, Field(gt=0, le=1_000_000, strict=True)] = Field(
+        description="Number of robots N (at most 1,000,000)."
+    )
     radius: PerRobot = Field(0.3, description="Body radius, m.")
     mass: PerRobot = Field(1.0, description="True mass, kg.")
     nominal_mass: PositiveFloat | None = Field(

@@ -72,16 +72,18 @@ class StarShape(ShapeBase):
 class GeneralShapeBase(ShapeBase):
     """Options of the fitted (thin-plate-spline) shapes of paper §6.
 
-    Constraint points: points on ∂S (s = 0), each offset by d along the inward (s = −d)
-    and outward (s = +d) normals, d clipped where strokes or gaps are thin; the explicit
-    `inside`/`outside` points; and a `frame` ring of outside points far out.
+    Constraint points: points on ∂S (s = 0), each offset by d along the inward (s < 0)
+    and outward (s > 0) normals, d clipped where strokes or gaps are thin, valued by their
+    distance to ∂S; the explicit `inside`/`outside` points (also valued by distance), the
+    `constraints` with their own values, and a `frame` ring of outside points far out.
     """
 
     eval: Literal["exact", "grid", "auto"] = Field(
         "auto",
         description="How the fitted field is evaluated each tick: the exact TPS sum "
         "(O(m) per robot), a cached bicubic grid (built once), or auto (grid from "
-        "64 constraint points up, exact below).",
+        "128 constraint points up, exact below: the break-even measured by "
+        "benchmarks/bench_tps.py).",
     )
     grid_resolution: Annotated[int, Field(ge=32, le=2000, strict=True)] = Field(
         200,
@@ -100,6 +102,11 @@ class GeneralShapeBase(ShapeBase):
     outside: list[Vec2] = Field(
         default_factory=list,
         description="Extra points outside the shape, [x, y] m; s there = +(distance to ∂S).",
+    )
+    constraints: list[tuple[FiniteFloat, FiniteFloat, FiniteFloat]] = Field(
+        default_factory=list,
+        description="Extra constraint points [x, y, s] with the value of s given, m (paper "
+        "§6: b_i is chosen per point); e.g. to remove a local minimum without moving ∂S.",
     )
     frame: NonNegativeFloat = Field(
         2.0,

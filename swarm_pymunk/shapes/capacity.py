@@ -6,8 +6,8 @@ For any Shape, from its sampled zero set (`shape.boundary()`, closed polylines):
   point, placing circle centres on ∂S so that consecutive circles of radius d are
   tangent (consecutive centres 2d apart in straight-line, chord, distance, the next
   centre being the first point along the curve at that distance); stop when the next
-  circle would intersect the first (its centre closer than 2d to the first centre) or the
-  walk passes the start. The count, summed over components, is N_max for d = δ (collision
+  circle would intersect the first (its centre closer than 2d to the first centre, on
+  the closing stretch: the last πd of arclength) or the walk passes the start. The count, summed over components, is N_max for d = δ (collision
   avoidance) and N_min for d = ε (proximity range). On a circle of radius R this is
   exactly N = ⌊π / asin(d / R)⌋ (centres at angles 2 asin(d/R) apart; a tangent last
   circle counts).
@@ -55,12 +55,13 @@ class CapacityReport:
     """Capacity of a boundary and the paper's assumptions for given δ, ε and N.
 
     Attributes:
-        delta: δ, collision-avoidance range, m.
+        delta: δ, collision-avoidance range, m, or None (no repulsion: N_max, ρ_min vs δ
+            and narrow passages are not assessed).
         epsilon: ε, proximity range, m, or None (no proximity maintenance).
         n_robots: N, or None if unknown.
         components: number of closed curves of ∂S.
         length: total length of ∂S, m.
-        n_max: N_max, tangent circles of radius δ (assumption 1: N < N_max).
+        n_max: N_max, tangent circles of radius δ (assumption 1: N < N_max), or None.
         n_min: N_min, tangent circles of radius ε, or None without ε.
         rho_min: smallest radius of curvature of ∂S, m (inf for straight lines).
         rho_min_at: (x, y) where it occurs, m.
@@ -69,12 +70,12 @@ class CapacityReport:
         open_curves: curves of the zero set that do not close inside the sampled region.
     """
 
-    delta: float
+    delta: float | None
     epsilon: float | None
     n_robots: int | None
     components: int
     length: float
-    n_max: int
+    n_max: int | None
     n_min: int | None
     rho_min: float
     rho_min_at: tuple[float, float]
@@ -84,13 +85,13 @@ class CapacityReport:
 
     @property
     def fits(self) -> bool:
-        """Assumption 1: N < N_max (True when N is unknown)."""
-        return self.n_robots is None or self.n_robots < self.n_max
+        """Assumption 1: N < N_max (True when N or δ is unknown)."""
+        return self.n_robots is None or self.n_max is None or self.n_robots < self.n_max
 
     @property
     def smooth_enough(self) -> bool:
-        """Assumption 2: ρ_min > δ."""
-        return self.rho_min > self.delta
+        """Assumption 2: ρ_min > δ (True without δ)."""
+        return self.delta is None or self.rho_min > self.delta
 
     @property
     def no_narrow_passages(self) -> bool:
@@ -99,11 +100,15 @@ class CapacityReport:
 
     def lines(self) -> list[str]:
         """A human-readable report, one line per item."""
-        out = [
-            f"boundary: {self.components} closed curve(s), length {self.length:.4g} m",
-            f"N_max = {self.n_max} (tangent circles of radius δ = {self.delta:g} m)"
-            + (f"; N = {self.n_robots}: {'ok' if self.fits else 'too many'}" if self.n_robots else ""),
-        ]
+        out = [f"boundary: {self.components} closed curve(s), length {self.length:.4g} m"]
+        if self.delta is None:
+            out.append("N_max: no repulsion (δ), not assessed")
+        else:
+            verdict = f"; N = {self.n_robots}: {'ok' if self.fits else 'too many'}"
+            out.append(
+                f"N_max = {self.n_max} (tangent circles of radius δ = {self.delta:g} m)"
+                + (verdict if self.n_robots else "")
+            )
         if self.n_min is not None:
             enough = self.n_robots is None or self.n_robots >= self.n_min
             out.append(
@@ -111,11 +116,13 @@ class CapacityReport:
                 + (f"; N = {self.n_robots}: {'ok' if enough else 'too few'}" if self.n_robots else "")
             )
         x, y = self.rho_min_at
-        out.append(
-            f"smallest radius of curvature ρ_min = {self.rho_min:.3g} m at ({x:.3g}, {y:.3g}); "
-            f"δ = {self.delta:g} m: {'ok' if self.smooth_enough else 'ρ_min <= δ'}"
-        )
-        if self.narrow_count:
+        line = f"smallest radius of curvature ρ_min = {self.rho_min:.3g} m at ({x:.3g}, {y:.3g})"
+        if self.delta is not None:
+            line += f"; δ = {self.delta:g} m: {'ok' if self.smooth_enough else 'ρ_min <= δ'}"
+        out.append(line)
+        if self.delta is None:
+            pass
+        elif self.narrow_count:
             t = self.narrow[0]
             out.append(
                 f"narrow passages: {len(self.narrow)} place(s) where ∂S comes back within δ, "
@@ -161,7 +168,7 @@ class CapacityReport:
 
 def assess(
     shape: Shape,
-    delta: float,
+    delta: float | None,
     epsilon: float | None = None,
     n_robots: int | None = None,
     resolution: int = 600,
@@ -170,35 +177,37 @@ def assess(
 
     Args:
         shape: any Shape; its zero set is sampled with `shape.boundary(resolution)`.
-        delta: δ, m (> 0).
+        delta: δ, m (> 0), or None when there is no repulsion.
         epsilon: ε, m, or None.
         n_robots: N, or None.
         resolution: sampling of the zero set (points or grid cells per side).
     """
-    if not delta > 0:
+    if delta is not None and not delta > 0:
         raise ValueError(f"delta must be positive, got {delta}")
+    if epsilon is not None and not epsilon > 0:
+        raise ValueError(f"epsilon must be positive, got {epsilon}")
     curves, open_curves = _closed_curves(shape.boundary(resolution))
     if not curves:
         raise ValueError("the shape has no closed boundary curve to assess")
     length = sum(_length(c) for c in curves)
-    n_max = _count(curves, delta)
+    n_max = _count(curves, delta) if delta is not None else None
     n_min = _count(curves, epsilon) if epsilon else None
     x0, y0, x1, y1 = shape.bounds
     size = max(x1 - x0, y1 - y0, 1e-9)
-    step = min(delta / 8.0, length / 4000.0)
+    step = min(delta / 8.0, length / 4000.0) if delta is not None else length / 4000.0
     dense = [_resample(c, step) for c in curves]
     pts = np.concatenate(dense)
     kappa = np.abs(implicit_curvature(shape, pts, h=1e-3 * size))
     k = int(np.argmax(kappa))
     rho_min = 1.0 / kappa[k] if kappa[k] > 0 else math.inf
-    narrow, count = _narrow_passages(dense, delta)
+    narrow, count = _narrow_passages(dense, delta) if delta is not None else ((), 0)
     return CapacityReport(
-        delta=float(delta),
+        delta=None if delta is None else float(delta),
         epsilon=float(epsilon) if epsilon else None,
         n_robots=n_robots,
         components=len(curves),
         length=float(length),
-        n_max=int(n_max),
+        n_max=None if n_max is None else int(n_max),
         n_min=None if n_min is None else int(n_min),
         rho_min=float(rho_min),
         rho_min_at=(float(pts[k, 0]), float(pts[k, 1])),
@@ -211,14 +220,19 @@ def assess(
 def tangent_circle_count(curve: np.ndarray, d: float) -> int:
     """Tangent circles of radius d with centres on a closed polyline (M, 2) (the Appendix).
 
-    See the module docstring for the convention; a curve too short for a second circle
-    gives 1. The polyline's segments should be short against d (the walk interpolates
-    linearly between vertices).
+    See the module docstring for the convention. "Would intersect the first circle" is
+    tested only on the closing stretch, the last πd of arclength before the start (on a
+    curve with ρ >= d every chord shorter than 2d spans less arclength than that); a walk
+    that merely passes near the start across a stroke goes on. A curve too short for a
+    second circle gives 1. The polyline's segments should be short against d (the walk
+    interpolates linearly between vertices).
     """
     pts = np.asarray(curve, dtype=float)
     if np.allclose(pts[0], pts[-1]):
         pts = pts[:-1]
     pts = np.vstack([pts, pts[:1]])  # walk ends back at the start
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+    total = arc[-1]
     start = pts[0]
     two_d = 2.0 * d
     count = 1
@@ -231,25 +245,29 @@ def tangent_circle_count(curve: np.ndarray, d: float) -> int:
             return count
         j = i + 1 + int(ahead[0])  # first vertex at chord >= 2d; the crossing is in [j-1, j]
         a, b = pts[j - 1], pts[j]
-        cur = _circle_crossing(a, b, cur, two_d)
+        cur, t = _circle_crossing(a, b, cur, two_d)
         i = j - 1
-        if np.linalg.norm(cur - start) < two_d * (1.0 - 1e-9):
+        remaining = total - (arc[i] + t * (arc[j] - arc[i]))
+        closing = remaining <= math.pi * d
+        if closing and np.linalg.norm(cur - start) < two_d * (1.0 - 1e-9):
             return count
         count += 1
 
 
-def _circle_crossing(a: np.ndarray, b: np.ndarray, c: np.ndarray, r: float) -> np.ndarray:
-    """The point a + t (b − a), t ∈ [0, 1] largest-feasible-first, at distance r from c."""
+def _circle_crossing(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, r: float
+) -> tuple[np.ndarray, float]:
+    """The point a + t (b − a) at distance r from c, with |a − c| < r <= |b − c|; and t."""
     ab = b - a
     ac = a - c
     qa = float(ab @ ab)
     qb = 2.0 * float(ab @ ac)
     qc = float(ac @ ac) - r * r
     if qa <= 0:
-        return b.copy()
+        return b.copy(), 1.0
     disc = max(qb * qb - 4 * qa * qc, 0.0)
-    t = (-qb + math.sqrt(disc)) / (2 * qa)  # |a − c| < r <= |b − c|: the larger root
-    return a + min(max(t, 0.0), 1.0) * ab
+    t = min(max((-qb + math.sqrt(disc)) / (2 * qa), 0.0), 1.0)  # the larger root
+    return a + t * ab, t
 
 
 def implicit_curvature(shape: Shape, q: np.ndarray, h: float) -> np.ndarray:

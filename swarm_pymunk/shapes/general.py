@@ -6,10 +6,11 @@ its own field; one TPS over all parts would couple them and could not hold analy
 parts).
 
 Constraints (Turk & O'Brien; Carr et al.): s = 0 at points sampled evenly along each
-outline, ∓d at those points moved by d along the inward/outward normal (d clipped to half
-the local stroke or gap width), −dist / +dist at explicit inside/outside points and at a
-`frame` ring of 64 points around the shape (dist: distance to the nearest boundary
-point). With |∇s| ≈ 1 near ∂S the gains mean what they mean on a circle.
+outline; ∓dist at those points moved by d along the inward/outward normal (d clipped to
+half the local stroke or gap width); −dist / +dist at explicit inside/outside points and
+at a `frame` ring of 64 points around the shape (dist: distance to the outline); and the
+given value at each of `constraints`. With |∇s| ≈ 1 near ∂S the gains mean what they
+mean on a circle.
 
 At build time the zero set is contoured and checked (paper §7): a closed component that
 no boundary constraint point is near is spurious, and a local minimum of f = s² off ∂S
@@ -44,7 +45,7 @@ from swarm_pymunk.shapes.tps import GridField, SingularSystemError, TpsField, fi
 
 __all__ = ["AUTO_GRID_MIN_POINTS", "FittedShape", "UnionOfShapes", "build_general"]
 
-AUTO_GRID_MIN_POINTS = 64
+AUTO_GRID_MIN_POINTS = 128
 """eval: auto uses the grid from this many constraint points up (benchmarks/bench_tps.py)."""
 
 MAX_CONSTRAINT_POINTS = 6000
@@ -122,6 +123,14 @@ class FittedShape(Shape):
     def constraint_points(self) -> np.ndarray:
         """All points the TPS went through, (m, 2): boundary, inside, outside, frame."""
         return np.concatenate([self.constraints.points, self.frame])
+
+    @property
+    def constraint_box(self) -> Bounds:
+        """Box of all constraint points but the frame, metres (contains `bounds`)."""
+        c = self.constraints
+        pts = np.concatenate([c.boundary, c.inside, c.outside])
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
 
     @property
     def boundary_points(self) -> np.ndarray:
@@ -328,7 +337,7 @@ def _fit(
     extra_out = np.asarray(spec.outside, dtype=float).reshape(-1, 2)
     _check_sides(extra_in, oriented, True, "inside")
     _check_sides(extra_out, oriented, False, "outside")
-    if offset <= 0 and not len(extra_in) and not len(extra_out):
+    if offset <= 0 and not (len(extra_in) or len(extra_out) or any(c[2] for c in spec.constraints)):
         raise ShapeInputError(
             "offset",
             "offset 0 and no inside/outside points: every constraint value is 0 (degenerate "
@@ -341,8 +350,7 @@ def _fit(
         distance_to_outline(extra_out, contours),
     )
     frame = _frame_points(cons.boundary, spec.frame)
-    points = np.concatenate([cons.points, frame])
-    values = np.concatenate([cons.values, distance_to_outline(frame, contours)])
+    given_values = np.asarray(spec.constraints, dtype=float).reshape(-1, 3)
     n_auto_in, n_auto_out = len(cons.inside) - len(extra_in), len(cons.outside) - len(extra_out)
     given = [(f"boundary.{k}.", c) for k, c in enumerate(contours)]
     _check_duplicates(
@@ -352,9 +360,20 @@ def _fit(
             ("inside.", cons.inside[n_auto_in:]),
             ("an automatic outside offset", cons.outside[:n_auto_out]),
             ("outside.", cons.outside[n_auto_out:]),
+            ("constraints.", given_values[:, :2]),
             ("a frame point", frame),
         ]
     )
+    xy, v = given_values[:, :2], given_values[:, 2]
+    cons = Constraints(
+        boundary=np.concatenate([cons.boundary, xy[v == 0]]),
+        inside=np.concatenate([cons.inside, xy[v < 0]]),
+        inside_values=np.concatenate([cons.inside_values, v[v < 0]]),
+        outside=np.concatenate([cons.outside, xy[v > 0]]),
+        outside_values=np.concatenate([cons.outside_values, v[v > 0]]),
+    )
+    points = np.concatenate([cons.points, frame])
+    values = np.concatenate([cons.values, distance_to_outline(frame, contours)])
     try:
         field = fit_tps(points, values)
     except SingularSystemError as exc:
@@ -452,11 +471,12 @@ def _build_union(spec: spec_types.UnionShape, base: Path, path: str) -> Shape:
 def zero_set_problems(shape: FittedShape, resolution: int = 300) -> list[str]:
     """Spurious zero-set components and traps of f = s² near a fitted shape.
 
-    Contours s = 0 over the grid region (bounds padded by GRID_PAD of the longer side):
+    Contours s = 0 over the box of the constraint points (the frame left out) padded by
+    GRID_PAD of the shape's longer side:
     a closed component whose every vertex is farther than 3 spacings from all boundary
     constraint points was made by no constraint point; a component that touches the
-    region's edge means s < 0 there. Strict local minima of f on the same grid with
-    |s| / ‖∇s‖ above 3 spacings are places where a robot can stop off ∂S.
+    region's edge means s < 0 there. Strict local minima of f on the same grid (3 × 3
+    neighbourhoods) with |s| above 4 cells are places where a robot can stop off ∂S.
 
     Returns:
         Human-readable problems, empty when none was found.
@@ -464,10 +484,10 @@ def zero_set_problems(shape: FittedShape, resolution: int = 300) -> list[str]:
     import contourpy
     from scipy.spatial import cKDTree
 
-    x0, y0, x1, y1 = shape.bounds
+    x0, y0, x1, y1 = shape.constraint_box
     pad = GRID_PAD * shape.size
     n = resolution
-    cell = (shape.size + 2 * pad) / n
+    cell = (max(x1 - x0, y1 - y0) + 2 * pad) / n
     xs = np.arange(x0 - pad, x1 + pad + 0.5 * cell, cell)
     ys = np.arange(y0 - pad, y1 + pad + 0.5 * cell, cell)
     gx, gy = np.meshgrid(xs, ys)
@@ -509,8 +529,9 @@ def zero_set_problems(shape: FittedShape, resolution: int = 300) -> list[str]:
         for dj in (-1, 0, 1):
             if di or dj:
                 is_min &= inner < f[1 + di : f.shape[0] - 1 + di, 1 + dj : f.shape[1] - 1 + dj]
-    # |∇s| ≈ 1 near ∂S, so |s| is a distance there; at a trap ∇s = 0 and |s| / ‖∇s‖ blows up
-    traps = np.argwhere(is_min & (np.abs(s[1:-1, 1:-1]) > tol))
+    # Next to ∂S every node is a minimum of f along the valley of zeros; |∇s| <= ~2 there,
+    # so |s| > 4 cells keeps those out, and at a real trap s is bounded away from 0.
+    traps = np.argwhere(is_min & (np.abs(s[1:-1, 1:-1]) > 4.0 * cell))
     if len(traps):
         pts = [(gx[1 + i, 1 + j], gy[1 + i, 1 + j], s[1 + i, 1 + j]) for i, j in traps[:3]]
         shown = ", ".join(f"({x:.3g}, {y:.3g}) with s = {v:.3g}" for x, y, v in pts)

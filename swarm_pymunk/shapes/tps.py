@@ -74,8 +74,10 @@ class TpsField:
         g = np.empty((n, 2)) if gradient else np.empty((n, 0))
         cx, cy = self.centers[:, 0], self.centers[:, 1]
         w = self.weights
-        # L @ [w, w cx, w cy] gives Σ w L, Σ w L cx, Σ w L cy; then ∇' = q' Σ w L − Σ w L c.
-        wc = np.column_stack([w, w * cx, w * cy])
+        # Σ w L, Σ w L cx, Σ w L cy with L = 2 log r + 1; then ∇' = q' Σ w L − Σ w L c.
+        # Three matrix-vector products: a (block, m) @ (m, 3) gemm goes through threaded
+        # BLAS and was ~50× slower on a shared machine.
+        wx, wy = w * cx, w * cy
         block = max(1, _BLOCK_ENTRIES // max(self.m, 1))
         a0, ax, ay = self.affine
         for i0 in range(0, n, block):
@@ -83,14 +85,16 @@ class TpsField:
             y = qn[i0 : i0 + block, 1]
             dx = x[:, None] - cx[None, :]
             dy = y[:, None] - cy[None, :]
-            r2 = np.maximum(dx * dx + dy * dy, _R2_FLOOR)
+            r2 = dx * dx
+            r2 += dy * dy
+            np.maximum(r2, _R2_FLOOR, out=r2)
             log_r2 = np.log(r2)
-            s[i0 : i0 + block] = (0.5 * r2 * log_r2) @ w + a0 + ax * x + ay * y
+            s[i0 : i0 + block] = 0.5 * ((r2 * log_r2) @ w) + a0 + ax * x + ay * y
             if gradient:
                 log_r2 += 1.0  # 2 log r + 1
-                sums = log_r2 @ wc
-                g[i0 : i0 + block, 0] = (x * sums[:, 0] - sums[:, 1] + ax) / self.scale
-                g[i0 : i0 + block, 1] = (y * sums[:, 0] - sums[:, 2] + ay) / self.scale
+                sw = log_r2 @ w
+                g[i0 : i0 + block, 0] = (x * sw - log_r2 @ wx + ax) / self.scale
+                g[i0 : i0 + block, 1] = (y * sw - log_r2 @ wy + ay) / self.scale
         return s, g
 
 

@@ -138,6 +138,9 @@ def _crash_row(rs: RunSpec, message: str) -> dict[str, Any]:
     return row
 
 
+DIED = "the worker process died while running this run (a crash in native code or the OOM killer)"
+
+
 def _execute(
     runs: list[RunSpec],
     handle: ExecutorHandle,
@@ -159,49 +162,53 @@ def _execute(
     suspects: set[str] = set()
     stored = 0
     last_table = time.monotonic()
+
+    def settle(fut: Future[dict[str, Any]]) -> RunSpec | None:
+        """Store a finished future's row; return its RunSpec if the pool broke under it."""
+        nonlocal stored
+        rs = inflight.pop(fut)
+        try:
+            row = fut.result()
+        except BrokenProcessPool:
+            return rs
+        except CancelledError:
+            pending.appendleft(rs)
+            return None
+        except Exception as exc:  # the task itself never raises: infrastructure failed
+            row = _crash_row(rs, f"the worker failed: {type(exc).__name__}: {exc}")
+        suspects.discard(rs.run_id)
+        stored += store.put(row)
+        progress.add(row)
+        return None
+
     while pending or inflight:
         capacity = 1 if suspects else handle.capacity()
+        pool_broke = False
         while pending and len(inflight) < capacity:
             rs = pending.popleft()
             if store.has(rs.run_id):  # another sweep on this store finished it meanwhile
                 progress.add(None)
                 continue
-            inflight[handle.executor.submit(task, rs, options)] = rs
-        done, _ = wait(list(inflight), timeout=1.0, return_when=FIRST_COMPLETED)
-        broken: list[RunSpec] = []
-        for fut in done:
-            rs = inflight.pop(fut)
             try:
-                row = fut.result()
-            except BrokenProcessPool:
-                broken.append(rs)
-                continue
-            except CancelledError:
+                inflight[handle.executor.submit(task, rs, options)] = rs
+            except BrokenProcessPool:  # broke since the last wait
                 pending.appendleft(rs)
-                continue
-            except Exception as exc:  # the task itself never raises: infrastructure failed
-                row = _crash_row(rs, f"the worker failed: {type(exc).__name__}: {exc}")
-            suspects.discard(rs.run_id)
-            if store.put(row):
-                stored += 1
-            progress.add(row)
-        if broken:
-            # Every future of a broken pool fails; collect the rest before restarting it.
+                pool_broke = True
+                break
+        done, _ = wait(list(inflight), timeout=1.0, return_when=FIRST_COMPLETED)
+        broken = [b for b in map(settle, done) if b is not None]
+        if broken or pool_broke:
+            # Every unfinished future of a broken pool fails: settle them all, then restart.
             rest, _ = wait(list(inflight))
-            broken += [inflight.pop(f) for f in rest]
+            broken += [b for b in map(settle, rest) if b is not None]
             handle.restart()
-            if len(broken) == 1:
-                rs = broken[0]
-                suspects.discard(rs.run_id)
-                row = _crash_row(
-                    rs,
-                    "the worker process died while running this run "
-                    "(a crash in native code or the OOM killer)",
-                )
+            if len(broken) == 1 and not pool_broke:
+                suspects.discard(broken[0].run_id)
+                row = _crash_row(broken[0], DIED)
                 stored += store.put(row)
                 progress.add(row)
             else:
-                suspects |= {rs.run_id for rs in broken}
+                suspects |= {b.run_id for b in broken}
                 pending.extendleft(reversed(broken))
         if every is not None and time.monotonic() - last_table > TABLE_EVERY:
             every()

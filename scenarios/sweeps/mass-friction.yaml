@@ -1,0 +1,17 @@
+# Robustness to model mismatch and contact: the robots' true mass (the controller still
+# assumes 1 kg, F = 1 kg · u, so a 4 kg robot feels a quarter of the commanded acceleration)
+# crossed with robot-robot contact friction, on the Fig. 4(e) star (repulsion + proximity,
+# 40 robots). 5 × 4 = 20 runs of 30 s simulated; about a minute on 2 cores.
+#   swarm-pymunk sweep scenarios/sweeps/mass-friction.yaml --workers 2
+base: ../paper/fig4e-star-both.yaml
+parameters:
+  robots.mass: [0.25, 0.5, 1.0, 2.0, 4.0]    # kg
+  robots.friction: {linspace: [0, 1.5, 4]}   # 0, 0.5, 1, 1.5
+overrides:
+  robots.nominal_mass: 1.0                   # what the controller assumes, kg
+duration: 30                                 # s (the paper runs 300 s)
+seeds: 1                                     # explicit start, no noise: seeds would repeat runs
+success:                                     # a formation, not full convergence, in 30 s
+  on_boundary_fraction: {min: 0.65}          # >= 65 % of robots within metrics.tolerance
+  min_separation: {min: 0.6}                 # bodies (radius 0.3 m) never overlapped
+  edges_kept: {min: 1.0}                     # every G_d edge still shorter than ε

@@ -1,0 +1,121 @@
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import yaml
+
+from swarm_pymunk import Result, load_scenario
+
+SMALL = {
+    "name": "small",
+    "duration": 2.0,
+    "robots": {"count": 8, "start": {"kind": "ring", "radius": 12}},
+    "shape": {"kind": "circle", "radius": 10},
+    "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
+}
+
+
+def cli(*args, cwd=None, timeout=120):
+    return subprocess.run(
+        [sys.executable, "-m", "swarm_pymunk", *args], capture_output=True, text=True,
+        cwd=cwd, timeout=timeout,
+    )
+
+
+def write(tmp_path, data, name="s.yaml"):
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(data))
+    return p
+
+
+def test_run_writes_the_result_directory(tmp_path):
+    p = write(tmp_path, SMALL)
+    out = tmp_path / "out"
+    r = cli("run", str(p), "--out", str(out), "--video", "none", "--set", "robots.count=9", "--quiet")
+    assert r.returncode == 0, r.stderr
+    for f in ("scenario.yaml", "manifest.json", "metrics.json", "trajectory.npz"):
+        assert (out / f).is_file()
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "completed" and manifest["seed"] == 0
+    assert manifest["pymunk"].startswith("7.")
+    metrics = json.loads((out / "metrics.json").read_text())
+    for key in ("boundary_error_mean", "boundary_error_max", "on_boundary_fraction", "min_separation",
+                "spacing_cv", "max_edge_length", "edges_kept", "energy_final", "energy_increase_max",
+                "converged_time", "contacts", "wall_time"):
+        assert key in metrics
+    res = Result.load(out)
+    assert res.positions.shape == (21, 9, 2)
+    # the resolved scenario reloads to the same scenario, every default written out
+    resolved = yaml.safe_load((out / "scenario.yaml").read_text())
+    assert resolved["physics"]["dt"] == 0.01 and resolved["robots"]["count"] == 9
+    assert load_scenario(out / "scenario.yaml") == res.scenario
+    assert res.scenario == load_scenario(p, {"robots.count": 9})
+
+
+def test_default_out_dir_is_renders_name(tmp_path):
+    p = write(tmp_path, SMALL)
+    r = cli("run", str(p), "--video", "none", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "renders" / "small" / "manifest.json").is_file()
+
+
+def test_blow_up_is_a_failed_run_with_exit_1(tmp_path):
+    data = dict(SMALL, physics={"dt": 0.1}, control={"shape_gain": 200.0, "damping": 0.1})
+    p = write(tmp_path, data)
+    out = tmp_path / "out"
+    r = cli("run", str(p), "--out", str(out), "--video", "none", "--quiet")
+    assert r.returncode == 1
+    assert "blow-up" in r.stderr and "Traceback" not in r.stderr
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "failed" and "speed" in manifest["reason"]
+
+
+def test_ctrl_c_keeps_what_was_recorded(tmp_path):
+    data = dict(SMALL, duration=100000.0)
+    p = write(tmp_path, data)
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--out", str(out), "--video", "none", "--quiet"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )
+    time.sleep(4.0)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 1
+    assert "interrupted" in err and "Traceback" not in err
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "interrupted"
+    res = Result.load(out)
+    assert len(res.times) > 5
+    assert res.times[-1] > res.times[-2]  # the state at the interruption is the last frame
+
+
+def test_schema_check_and_help(tmp_path):
+    r = cli("schema")
+    assert r.returncode == 0
+    schema = json.loads(r.stdout)
+    assert "robots" in schema["properties"] and "shape" in schema["required"]
+    p = write(tmp_path, SMALL)
+    r = cli("check", str(p))
+    assert r.returncode == 0, r.stderr
+    assert "N_max" in r.stdout
+    for cmd in ("run", "check", "schema"):
+        h = cli(cmd, "--help")
+        assert h.returncode == 0 and "examples:" in h.stdout
+    assert cli().returncode == 2
+
+
+@pytest.mark.parametrize("entry", [["-m", "swarm_pymunk"], ["-c", "from swarm_pymunk.cli import main; raise SystemExit(main())"]])
+def test_entry_points_agree(entry):
+    r = subprocess.run([sys.executable, *entry, "--version"], capture_output=True, text=True)
+    assert r.returncode == 0 and "swarm_pymunk" in r.stdout
+
+
+def test_console_script_is_installed():
+    exe = os.path.join(os.path.dirname(sys.executable), "swarm-pymunk")
+    r = subprocess.run([exe, "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "run" in r.stdout
