@@ -40,7 +40,8 @@ def render_final(
 ) -> Path:
     """Draw the run as in the paper's Fig. 4 and save it as PNG.
 
-    × initial positions, trajectories as thin lines, final robots as solid circles at their
+    × initial positions (with a schedule: positions at the last target switch, from where
+    the trajectories start), trajectories as thin lines, final robots as solid circles at their
     true radius (blue within `metrics.tolerance` of ∂S, orange otherwise), each with an
     empty circle of radius δ (the repulsion range; else the sensing range), the final
     target's boundary as a black line (earlier targets of a schedule dashed grey),
@@ -68,16 +69,20 @@ def render_final(
     last = int(shape_indices(result)[-1])
     final_shape = shapes[last]
 
-    for k in sorted({int(i) for i in shape_indices(result)} - {last}):
+    for k in sorted({int(i) for i in shape_indices(result)} - {last}):  # earlier targets
         for line in boundary_lines(shapes[k]):
             ax.plot(line[:, 0], line[:, 1], color="0.6", lw=1.0, ls="--", zorder=1)
     for line in boundary_lines(final_shape):
         ax.plot(line[:, 0], line[:, 1], color="black", lw=1.6, zorder=2)
     _draw_world(ax, scenario)
 
+    # With a schedule, the story of the final target starts at the last switch.
+    idx = shape_indices(result)
+    first = int(np.flatnonzero(idx != last)[-1]) + 1 if np.any(idx != last) else 0
     if trajectories:
-        stride = max(1, len(pos) // 5000)  # coarser sampling would alias oscillations
-        paths = [p[np.isfinite(p).all(axis=1)] for p in pos[::stride].transpose(1, 0, 2)]
+        seg = pos[first:]
+        stride = max(1, len(seg) // 5000)  # coarser sampling would alias oscillations
+        paths = [p[np.isfinite(p).all(axis=1)] for p in seg[::stride].transpose(1, 0, 2)]
         paths = [
             np.vstack([p, pos[-1, i][None]]) if alive[-1, i] else p for i, p in enumerate(paths)
         ]
@@ -85,7 +90,7 @@ def render_final(
         ax.add_collection(
             LineCollection([p for p in paths if len(p) > 1], colors="0.35", linewidths=lw, zorder=3)
         )
-    start = pos[0][np.isfinite(pos[0]).all(axis=1)]
+    start = pos[first][np.isfinite(pos[first]).all(axis=1)]
     ms = 5.0 if result.n_robots <= 200 else 2.5
     ax.plot(start[:, 0], start[:, 1], "x", color="black", ms=ms, mew=0.9, zorder=4)
 
@@ -138,7 +143,14 @@ def render_final(
     ax.set_ylabel("y (m)")
     ax.tick_params(labelsize=8)
     handles = [
-        Line2D([], [], ls="none", marker="x", color="black", label="start"),
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker="x",
+            color="black",
+            label="start" if first == 0 else f"at switch, t = {result.times[first]:.3g} s",
+        ),
         Line2D([], [], color="0.35", lw=0.8, label="trajectory"),
         Line2D([], [], ls="none", marker="o", mfc=_BLUE, mec="black", label="on ∂S"),
         Line2D([], [], ls="none", marker="o", mfc=_ORANGE, mec="black", label="off ∂S"),
@@ -291,12 +303,23 @@ def _fill_missing(result, series: dict[str, np.ndarray]) -> None:  # noqa: ANN00
 def _mark_changes(axes, result, t: np.ndarray) -> None:  # noqa: ANN001
     idx = shape_indices(result)
     switches = t[1:][np.diff(idx) != 0]
-    events = [float(e.at) for e in result.scenario.events]
-    for ax in axes:
+    events = [(float(e.at), e.kind.replace("_", " ")) for e in result.scenario.events]
+    for n, ax in enumerate(axes):
         for x in switches:
             ax.axvline(x, color="0.3", lw=0.8, ls="--")
-        for x in events:
+        for x, kind in events:
             ax.axvline(x, color="0.5", lw=0.8, ls=":")
+            if n == 0:
+                ax.annotate(
+                    kind,
+                    (x, 1.0),
+                    xycoords=("data", "axes fraction"),
+                    xytext=(2, -2),
+                    textcoords="offset points",
+                    va="top",
+                    fontsize=7,
+                    color="0.35",
+                )
 
 
 def _draw_world(ax, scenario) -> None:  # noqa: ANN001 - Axes, Scenario

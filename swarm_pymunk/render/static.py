@@ -41,14 +41,14 @@ def boundary_lines(shape: Shape, resolution: int = 720) -> list[np.ndarray]:
 
 
 def heat_values(shape: Shape, view: View, step_px: int = 4) -> np.ndarray:
-    """|s| on a grid over the view, (rows, cols), every `step_px` pixels, row 0 at the top."""
+    """s on a grid over the view, (rows, cols), every `step_px` pixels, row 0 at the top."""
     cols = max(2, view.width // step_px)
     rows = max(2, view.height // step_px)
     xs = np.linspace(view.x0, view.x1, cols)
     ys = np.linspace(view.y1, view.y0, rows)
     gx, gy = np.meshgrid(xs, ys)
     s = shape.value(np.column_stack([gx.ravel(), gy.ravel()]))
-    return np.abs(np.asarray(s, dtype=float)).reshape(rows, cols)
+    return np.asarray(s, dtype=float).reshape(rows, cols)
 
 
 def static_layer(
@@ -85,12 +85,15 @@ def static_layer(
 
     if shape is not None and "heatmap" in show:
         values = heat_values(shape, view)
-        top = float(np.percentile(values, 98)) or 1.0
+        top = float(np.percentile(np.abs(values), 98)) or 1.0
+        # Diverging about s = 0: the boundary is the white seam between inside and outside.
         ax.imshow(
-            np.sqrt(np.clip(values / top, 0.0, 1.0)),
+            np.sign(values) * np.sqrt(np.clip(np.abs(values) / top, 0.0, 1.0)),
             extent=(view.x0, view.x1, view.y0, view.y1),
             origin="upper",
             cmap=style.heatmap_cmap,
+            vmin=-1.0,
+            vmax=1.0,
             alpha=style.heatmap_alpha,
             interpolation="bilinear",
             aspect="auto",

@@ -27,8 +27,8 @@ class Style:
     wall: RGB = (90, 90, 90)
     hud_text: RGB = (20, 20, 20)
     hud_panel: RGB = (255, 255, 255)
-    heatmap_cmap: str = "viridis"
-    heatmap_alpha: float = 0.45
+    heatmap_cmap: str = "PRGn"  # diverging: purple inside, green outside, white on ∂S
+    heatmap_alpha: float = 0.5
     boundary_width: float = 2.0
     trail_width: float = 1.4
     trail_alpha: float = 0.75
