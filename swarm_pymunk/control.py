@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from swarm_pymunk.schema.scenario import Control, Proximity, Repulsion
-from swarm_pymunk.sensing import Sensed
+from swarm_pymunk.sensing import Sensed, Sensor, stream_hash
 from swarm_pymunk.shapes.base import Shape
 
 
@@ -105,6 +105,8 @@ class ControlOutput:
         grad_s: (N, 2) its gradient.
         repulsion_clips: pairs clipped at the repulsion floor this tick.
         proximity_clips: edges clipped at the proximity floor this tick.
+        min_distance: smallest true distance between robots within sensing range, m.
+        repulsion_energy: Σ g of eq. 4 over pairs within δ (true positions), when asked for.
     """
 
     u: np.ndarray
@@ -112,13 +114,18 @@ class ControlOutput:
     grad_s: np.ndarray
     repulsion_clips: int
     proximity_clips: int
+    min_distance: float = float("inf")
+    repulsion_energy: float | None = None
 
 
 class Controller:
     """Eq. 3 for every robot, from what each senses. Gains are checked once, at construction.
 
+    Two implementations of the same law: `__call__` (numpy, over the pairs a `Sensor`
+    returns; the reference) and `compiled` (one numba pass that senses and sums at once).
+
     Args:
-        spec: the validated `control` block.
+        spec: the validated `control` block (at most one repulsion and one proximity).
         edges: (E, 2) int, the static proximity graph G_d (start-order indices).
         n_robots: N.
     """
@@ -126,27 +133,38 @@ class Controller:
     def __init__(self, spec: Control, edges: np.ndarray, n_robots: int):
         self.shape_gain = float(spec.shape_gain)
         self.damping = float(spec.damping)
-        self.repulsion = [RepulsionLaw.from_spec(x) for x in spec.interactions if x.kind == "repulsion"]
+        rep = [RepulsionLaw.from_spec(x) for x in spec.interactions if x.kind == "repulsion"]
         prox = [ProximityLaw.from_spec(x) for x in spec.interactions if x.kind == "proximity"]
+        if len(rep) > 1 or len(prox) > 1:
+            raise ValueError("control.interactions: expected at most one repulsion and one proximity")
+        self.repulsion = rep[0] if rep else None
         self.proximity = prox[0] if prox else None
         self.n = int(n_robots)
         edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+        self.edges = edges
         # directed edge keys i·N + j, sorted, for membership tests against the sensed pairs
         both = np.concatenate([edges, edges[:, ::-1]]) if len(edges) else edges
         self.edge_keys = np.unique(both[:, 0] * self.n + both[:, 1]) if len(both) else both[:, 0]
+        # the same graph as CSR adjacency (sorted neighbours), for the compiled kernel
+        counts = np.bincount(both[:, 0], minlength=self.n) if len(both) else np.zeros(self.n, int)
+        self.adj_ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+        self.adj_idx = (self.edge_keys % self.n).astype(np.int64) if len(both) else np.zeros(0, np.int64)
+
+    def _shape_and_damping(self, q: np.ndarray, v: np.ndarray, shape: Shape):
+        s, grad_s = shape.evaluate(q)
+        return s, grad_s, (-2.0 * self.shape_gain) * s[:, None] * grad_s - self.damping * v
 
     def __call__(self, q: np.ndarray, v: np.ndarray, sensed: Sensed, shape: Shape) -> ControlOutput:
         """u for positions q (N, 2), velocities v (N, 2), sensed pairs and the current target."""
-        s, grad_s = shape.evaluate(q)
-        u = (-2.0 * self.shape_gain) * s[:, None] * grad_s - self.damping * v
+        s, grad_s, u = self._shape_and_damping(q, v, shape)
         rep_clips = prox_clips = 0
         if len(sensed.src):
             r = np.hypot(sensed.rel[:, 0], sensed.rel[:, 1])
             unit = _unit(sensed.rel, r, sensed.src, sensed.dst)
-            for law in self.repulsion:
+            if self.repulsion is not None:
+                law = self.repulsion
                 near = r < law.delta
-                mag, clips = law.magnitude(r[near])
-                rep_clips += clips
+                mag, rep_clips = law.magnitude(r[near])
                 u += _accumulate(sensed.src[near], mag[:, None] * unit[near], self.n)
             if self.proximity is not None and len(self.edge_keys):
                 law = self.proximity
@@ -154,30 +172,70 @@ class Controller:
                 band = on_edge & (r >= law.epsilon - law.band)
                 mag, prox_clips = law.magnitude(r[band])
                 u -= _accumulate(sensed.src[band], mag[:, None] * unit[band], self.n)
-        return ControlOutput(u, s, grad_s, rep_clips, prox_clips)
+        return ControlOutput(u, s, grad_s, rep_clips, prox_clips, sensed.min_distance)
 
-    def pair_energy(self, q: np.ndarray, alive: np.ndarray, edges: np.ndarray) -> float:
-        """Σ over undirected pairs of g (true positions): repulsion within δ, proximity on G_d."""
-        total = 0.0
-        if self.repulsion:
-            from scipy.spatial import cKDTree
+    def compiled(
+        self, q: np.ndarray, v: np.ndarray, alive: np.ndarray, sensor: Sensor, tick: int,
+        shape: Shape, want_energy: bool = False,
+    ) -> ControlOutput:
+        """The same law as `__call__`, sensing included, in one compiled pass (numba)."""
+        from swarm_pymunk import kernels
 
-            idx = np.flatnonzero(alive)
-            reach = max(law.delta for law in self.repulsion)
-            if len(idx) > 1:
-                pairs = cKDTree(q[idx]).query_pairs(reach, output_type="ndarray")
-                if len(pairs):
-                    a, b = idx[pairs[:, 0]], idx[pairs[:, 1]]
-                    r = np.hypot(*(q[a] - q[b]).T)
-                    for law in self.repulsion:
-                        total += float(law.potential(r[r < law.delta]).sum())
-        if self.proximity is not None and len(edges):
-            law = self.proximity
-            ok = alive[edges[:, 0]] & alive[edges[:, 1]]
-            e = edges[ok]
-            r = np.hypot(*(q[e[:, 0]] - q[e[:, 1]]).T)
-            total += float(law.potential(r[r >= law.epsilon - law.band]).sum())
-        return total
+        s, grad_s, u = self._shape_and_damping(q, v, shape)
+        if sensor.range <= 0 or self.n < 2:
+            return ControlOutput(u, s, grad_s, 0, 0, float("inf"), 0.0 if want_energy else None)
+        order, keys = kernels.cell_order(q, alive, sensor.range)
+        rep, prox = self.repulsion, self.proximity
+        acc, rc, pc, dmin, e_rep = kernels.pair_accelerations(
+            q, alive, order, keys, sensor.range,
+            sensor.noise_std, sensor.dropout,
+            stream_hash(sensor.seed, tick, 1), stream_hash(sensor.seed, tick, 2),
+            stream_hash(sensor.seed, tick, 3),
+            rep is not None, *(_rep_args(rep)),
+            prox is not None and len(self.edges) > 0, *(_prox_args(prox)),
+            self.adj_ptr, self.adj_idx, want_energy,
+        )
+        u += acc
+        return ControlOutput(u, s, grad_s, rc, pc, dmin, e_rep if want_energy else None)
+
+    def repulsion_energy(self, q: np.ndarray, alive: np.ndarray) -> float:
+        """Σ over undirected pairs within δ of g (true positions)."""
+        law = self.repulsion
+        if law is None:
+            return 0.0
+        from scipy.spatial import cKDTree
+
+        idx = np.flatnonzero(alive)
+        if len(idx) < 2:
+            return 0.0
+        pairs = cKDTree(q[idx]).query_pairs(law.delta, output_type="ndarray")
+        if len(pairs) == 0:
+            return 0.0
+        r = np.hypot(*(q[idx[pairs[:, 0]]] - q[idx[pairs[:, 1]]]).T)
+        return float(law.potential(r[r < law.delta]).sum())
+
+    def proximity_energy(self, q: np.ndarray, alive: np.ndarray) -> float:
+        """Σ over the edges of G_d in the band of g (true positions)."""
+        law = self.proximity
+        if law is None or len(self.edges) == 0:
+            return 0.0
+        e = self.edges
+        ok = alive[e[:, 0]] & alive[e[:, 1]]
+        e = e[ok]
+        r = np.hypot(*(q[e[:, 0]] - q[e[:, 1]]).T)
+        return float(law.potential(r[r >= law.epsilon - law.band]).sum())
+
+
+def _rep_args(law: RepulsionLaw | None) -> tuple:
+    if law is None:
+        return (1.0, 4, 0.0, False, 1.0)
+    return (law.delta, law.k, law.gain, law.smooth, law.floor)
+
+
+def _prox_args(law: ProximityLaw | None) -> tuple:
+    if law is None:
+        return (1.0, 0.5, 4, 0.0, False, 1.0)
+    return (law.epsilon, law.band, law.k, law.gain, law.smooth, law.floor)
 
 
 def _unit(rel: np.ndarray, r: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:

@@ -26,6 +26,7 @@ class Sensed:
         rel: (P, 2) float64, m: the sensed q_src − q_dst (noise included).
         dist: (P,) float64, m: the true distance ‖q_src − q_dst‖ (what the range check used).
         keys: (P,) int64, src · N + dst (sorted), for lookups of static-graph edges.
+        nearest: smallest true distance among pairs in range (dropped ones included), m.
     """
 
     src: np.ndarray
@@ -33,11 +34,12 @@ class Sensed:
     rel: np.ndarray
     dist: np.ndarray
     keys: np.ndarray
+    nearest: float = float("inf")
 
     @property
     def min_distance(self) -> float:
-        """Smallest true distance among sensed pairs, m (inf when none)."""
-        return float(self.dist.min()) if self.dist.size else float("inf")
+        """Smallest true distance between robots in range, m (inf when none)."""
+        return self.nearest
 
 
 def _splitmix64(x: np.ndarray) -> np.ndarray:
@@ -49,6 +51,14 @@ def _splitmix64(x: np.ndarray) -> np.ndarray:
         return x ^ (x >> np.uint64(31))
 
 
+def stream_hash(seed: int, tick: int, stream: int) -> np.uint64:
+    """The per-(seed, tick, stream) key that pair hashes start from."""
+    with np.errstate(over="ignore"):
+        salt = (stream * 0x632BE59BD9B4E019) & 0xFFFFFFFFFFFFFFFF
+        h = _splitmix64(np.uint64(seed & 0xFFFFFFFFFFFFFFFF) ^ np.uint64(salt))
+        return _splitmix64(h ^ np.uint64(tick & 0xFFFFFFFFFFFFFFFF))
+
+
 def pair_uniforms(
     seed: int, tick: int, src: np.ndarray, dst: np.ndarray, stream: int
 ) -> np.ndarray:
@@ -56,10 +66,8 @@ def pair_uniforms(
 
     Returns (P,) float64. Counter-based, so the value for a pair never depends on other pairs.
     """
+    h = stream_hash(seed, tick, stream)
     with np.errstate(over="ignore"):
-        salt = (stream * 0x632BE59BD9B4E019) & 0xFFFFFFFFFFFFFFFF
-        h = _splitmix64(np.uint64(seed & 0xFFFFFFFFFFFFFFFF) ^ np.uint64(salt))
-        h = _splitmix64(h ^ np.uint64(tick & 0xFFFFFFFFFFFFFFFF))
         x = _splitmix64(h ^ src.astype(np.uint64))
         x = _splitmix64(x ^ (dst.astype(np.uint64) * np.uint64(0xD6E8FEB86659FD93)))
     return ((x >> np.uint64(11)).astype(np.float64) + 0.5) * (1.0 / 9007199254740992.0)
@@ -107,6 +115,7 @@ class Sensor:
         rel = q[i] - q[j]
         dist = np.hypot(rel[:, 0], rel[:, 1])
         inside = dist < self.range  # query_pairs includes r == range
+        nearest = float(dist[inside].min()) if inside.any() else float("inf")
         if self.dropout > 0:
             inside &= pair_uniforms(self.seed, tick, i, j, 1) >= self.dropout
         if not inside.all():
@@ -117,7 +126,7 @@ class Sensor:
             rad = self.noise_std * np.sqrt(-2.0 * np.log(u1))
             ang = 2.0 * np.pi * u2
             rel = rel + np.column_stack([rad * np.cos(ang), rad * np.sin(ang)])
-        return Sensed(i, j, rel, dist, keys)
+        return Sensed(i, j, rel, dist, keys, nearest)
 
 
 def _empty() -> Sensed:

@@ -202,6 +202,8 @@ class _Loop:
         self.max_speed2 = scenario.physics.max_speed**2
         self.max_force = scenario.control.max_force
         self.friction = scenario.physics.ground_friction > 0
+        self.compiled = scenario.control.backend == "numba"
+        self.last = None  # this tick's ControlOutput, when the tick is also a frame
 
     # ---------------------------------------------------------------- main loop
 
@@ -251,9 +253,13 @@ class _Loop:
             )
         if self.schedule and self.schedule[0].at != "converged" and self.t >= self.schedule[0].at - 1e-9:
             self._switch_shape()
-        sensed = self.sensor.sense(q, alive, self.tick)
-        self.min_sep = min(self.min_sep, sensed.min_distance)
-        out = self.ctl(q, v, sensed, self.shape)
+        want_energy = self.step_index % self.rec == 0
+        if self.compiled:
+            out = self.ctl.compiled(q, v, alive, self.sensor, self.tick, self.shape, want_energy)
+        else:
+            out = self.ctl(q, v, self.sensor.sense(q, alive, self.tick), self.shape)
+        self.last = out if want_energy else None
+        self.min_sep = min(self.min_sep, out.min_distance)
         self.rep_clips += out.repulsion_clips
         self.prox_clips += out.proximity_clips
         u = out.u
@@ -268,6 +274,7 @@ class _Loop:
         self.tick += 1
 
     def _switch_shape(self) -> None:
+        self.last = None  # this tick's field values belong to the old target
         self.schedule.pop(0)
         self.shape_index += 1
         self.shape = self.st.shapes[self.shape_index]
@@ -320,18 +327,29 @@ class _Loop:
         self.frc[f] = self.force
         self.alv[f] = alive
         qa, va = q[alive], self.v[alive]
-        s, g = self.shape.evaluate(qa)
+        last, self.last = self.last, None
+        if last is not None and last.s.shape[0] == len(q):  # the control tick at this state
+            s, g = last.s[alive], last.grad_s[alive]
+        else:
+            s, g = self.shape.evaluate(qa)
         dist = np.abs(s) / np.maximum(np.hypot(g[:, 0], g[:, 1]), 1e-12)
         ser = self.ser
         ser["phi_S"][f] = float(np.sum(s * s))
+        rep_e = last.repulsion_energy if last is not None else None
+        if rep_e is None:
+            rep_e = self.ctl.repulsion_energy(q, alive)
         ser["energy"][f] = (
             self.ctl.shape_gain * ser["phi_S"][f]
-            + self.ctl.pair_energy(q, alive, self.st.edges)
+            + rep_e
+            + self.ctl.proximity_energy(q, alive)
             + 0.5 * float(np.sum(va * va))
         )
         ser["boundary_error_max"][f] = float(dist.max()) if len(dist) else np.nan
         ser["boundary_error_mean"][f] = float(dist.mean()) if len(dist) else np.nan
-        md = min_pair_distance(qa)
+        if last is not None and self.compiled and math.isfinite(last.min_distance):
+            md = last.min_distance  # exact: any closer pair would be within sensing range
+        else:
+            md = min_pair_distance(qa)
         ser["min_distance"][f] = md if math.isfinite(md) else np.nan
         self.min_sep = min(self.min_sep, md)
         ser["max_speed"][f] = float(np.sqrt(np.max(np.einsum("ij,ij->i", va, va)))) if len(va) else 0.0

@@ -68,3 +68,49 @@ def test_locality_moving_an_unsensed_robot_never_changes_u_i(noise, dropout):
     b[far[0]] = q[0] + [1.1, 0.0]
     assert not np.array_equal(ctl(a, v, sensor.sense(a, tick=7), shape).u[0],
                               ctl(b, v, sensor.sense(b, tick=7), shape).u[0])
+
+
+def _setup(n=80, noise=0.05, dropout=0.2, seed=0):
+    sc = load_scenario(
+        {
+            "robots": {"count": n, "start": {"kind": "ring", "radius": 5}},
+            "shape": {"kind": "star", "radius": 14},
+            "control": {"interactions": [{"kind": "repulsion", "range": 2.0, "cutoff": "smooth"},
+                                          {"kind": "proximity", "range": 6.0, "graph": "ring"}]},
+        }
+    )
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(-15, 15, (n, 2))
+    v = rng.normal(size=(n, 2))
+    edges = np.column_stack([np.arange(n), (np.arange(n) + 1) % n])
+    return Controller(sc.control, edges, n), Sensor(6.0, noise, dropout, seed=9), q, v
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_compiled_kernel_equals_numpy_reference_up_to_rounding(seed):
+    ctl, sensor, q, v = _setup(noise=0.05 * (seed % 2), dropout=0.2 * (seed % 3 == 0), seed=seed)
+    q[3] = q[4]  # a coincident pair: clipped and given a fixed direction in both
+    alive = np.ones(len(q), dtype=bool)
+    alive[7] = False
+    shape = Star((0, 0), 14, 0.2, 5)
+    ref = ctl(q, v, sensor.sense(q, alive, tick=11), shape)
+    fast = ctl.compiled(q, v, alive, sensor, 11, shape, want_energy=True)
+    np.testing.assert_allclose(fast.u[alive], ref.u[alive], rtol=1e-12, atol=1e-9)
+    assert (fast.repulsion_clips, fast.proximity_clips) == (ref.repulsion_clips, ref.proximity_clips)
+    assert fast.repulsion_clips >= 2
+    assert fast.min_distance == pytest.approx(ref.min_distance, abs=1e-12)
+    assert fast.repulsion_energy == pytest.approx(ctl.repulsion_energy(q, alive), rel=1e-12)
+
+
+def test_compiled_kernel_is_observably_local_bit_for_bit():
+    ctl, sensor, q, v = _setup()
+    alive = np.ones(len(q), dtype=bool)
+    shape = Star((0, 0), 14, 0.2, 5)
+    u0 = ctl.compiled(q, v, alive, sensor, 7, shape).u[0]
+    far = np.flatnonzero(np.linalg.norm(q - q[0], axis=1) > 6.0)
+    rng = np.random.default_rng(1)
+    for k in far[:20]:
+        moved = q.copy()
+        # far away, or into the cells next to robot 0 but still out of its range
+        moved[k] = q[0] + rng.uniform(6.05, 40.0) * np.array([np.cos(k), np.sin(k)])
+        assert ctl.compiled(moved, v, alive, sensor, 7, shape).u[0].tobytes() == u0.tobytes()

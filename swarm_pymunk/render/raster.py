@@ -42,6 +42,29 @@ def _ring_offsets(radius: float, reach: float) -> np.ndarray:
     return np.column_stack([du[keep], dv[keep]]).astype(np.int64)
 
 
+def pack_rgb(colour: np.ndarray) -> np.ndarray:
+    """RGB 0..255, (3,) or (M, 3), as RGBX pixels (uint32, X = 255, little-endian bytes)."""
+    c = np.clip(np.rint(np.asarray(colour, dtype=np.float32)), 0, 255).astype(np.uint32)
+    return c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16) | np.uint32(0xFF000000)
+
+
+def blend_packed(dst: np.ndarray, src: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    """dst + (src − dst) · alpha per channel on RGBX uint32 pixels (alpha in 0..1).
+
+    Two channels per multiply (SIMD within a register): R and B, then G and X, sit 16 bits
+    apart, so 8-bit × 9-bit products never carry into each other. Alpha is quantised to
+    1/256; alpha 1 gives src exactly.
+    """
+    a = np.rint(np.clip(np.asarray(alpha, dtype=np.float32), 0.0, 1.0) * 256.0).astype(np.uint32)
+    if a.ndim == dst.ndim + 1:
+        a = a[..., 0]
+    b = np.uint32(256) - a
+    lo = np.uint32(0x00FF00FF)
+    rb = (((dst & lo) * b + (src & lo) * a + np.uint32(0x00800080)) >> 8) & lo
+    ga = ((((dst >> 8) & lo) * b + ((src >> 8) & lo) * a + np.uint32(0x00800080)) >> 8) & lo
+    return rb | (ga << 8)
+
+
 class Canvas:
     """An RGB frame (height, width, 3) uint8 with anti-aliased compositing.
 
@@ -71,11 +94,8 @@ class Canvas:
             self.rgbx[..., :3] = background
 
     def _blend(self, touched: np.ndarray, colour: np.ndarray, alpha: np.ndarray) -> None:
-        """Blend colour (M, 3) or (3,) with opacity (M, 1) over the flat pixels `touched`."""
-        dst = self._flat[touched].view(np.uint8).reshape(-1, 4)
-        rgb = dst[:, :3].astype(np.float32)
-        dst[:, :3] = rgb + (np.asarray(colour, dtype=np.float32) - rgb) * alpha + 0.5
-        self._flat[touched] = dst.view(np.uint32).reshape(-1)
+        """Blend colour (M, 3) or (3,) with opacity (M, 1) or (M,) over the flat pixels `touched`."""
+        self._flat[touched] = blend_packed(self._flat[touched], pack_rgb(colour), alpha)
 
     # ------------------------------------------------------------ compositing
 
@@ -362,9 +382,8 @@ class Canvas:
         y0, y1 = max(y0, 0), min(y1, self.height)
         if x1 <= x0 or y1 <= y0:
             return
-        region = self.rgbx[y0:y1, x0:x1, :3]
-        f = region.astype(np.float32)
-        region[...] = f + (np.asarray(colour, dtype=np.float32) - f) * alpha + 0.5
+        region = self.rgbx.view(np.uint32)[y0:y1, x0:x1, 0]
+        region[...] = blend_packed(region, pack_rgb(colour), np.float32(alpha))
 
     def mask(self, mask: np.ndarray, x: int, y: int, colour: tuple) -> None:
         """Blend `colour` through an alpha mask (h, w) in 0..1 placed with its corner at (x, y)."""
@@ -373,7 +392,6 @@ class Canvas:
         x1, y1 = min(x + w, self.width), min(y + h, self.height)
         if x1 <= x0 or y1 <= y0:
             return
-        m = mask[y0 - y : y1 - y, x0 - x : x1 - x, None].astype(np.float32)
-        region = self.rgbx[y0:y1, x0:x1, :3]
-        f = region.astype(np.float32)
-        region[...] = f + (np.asarray(colour, dtype=np.float32) - f) * m + 0.5
+        m = mask[y0 - y : y1 - y, x0 - x : x1 - x]
+        region = self.rgbx.view(np.uint32)[y0:y1, x0:x1, 0]
+        region[...] = blend_packed(region, pack_rgb(colour), m)

@@ -41,7 +41,7 @@ def boundary_lines(shape: Shape, resolution: int = 720) -> list[np.ndarray]:
 
 
 def heat_values(shape: Shape, view: View, step_px: int = 4) -> np.ndarray:
-    """s on a grid over the view, (rows, cols), every `step_px` pixels, row 0 at the top."""
+    """The field s on a grid over the view, (rows, cols), every `step_px` px, row 0 on top."""
     cols = max(2, view.width // step_px)
     rows = max(2, view.height // step_px)
     xs = np.linspace(view.x0, view.x1, cols)
@@ -85,10 +85,17 @@ def static_layer(
 
     if shape is not None and "heatmap" in show:
         values = heat_values(shape, view)
-        top = float(np.percentile(np.abs(values), 98)) or 1.0
-        # Diverging about s = 0: the boundary is the white seam between inside and outside.
+        # Diverging about s = 0 (the boundary is the white seam), inside and outside each
+        # scaled by their own spread: s is usually much larger outside.
+        scaled = np.zeros_like(values)
+        for side in (values > 0, values < 0):
+            if side.any():
+                top = float(np.percentile(np.abs(values[side]), 98)) or 1.0
+                scaled[side] = np.sign(values[side]) * np.sqrt(
+                    np.clip(np.abs(values[side]) / top, 0.0, 1.0)
+                )
         ax.imshow(
-            np.sign(values) * np.sqrt(np.clip(np.abs(values) / top, 0.0, 1.0)),
+            scaled,
             extent=(view.x0, view.x1, view.y0, view.y1),
             origin="upper",
             cmap=style.heatmap_cmap,

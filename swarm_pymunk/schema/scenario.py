@@ -182,6 +182,19 @@ class Control(Model):
     exploration: Exploration | None = Field(
         None, description="Random kicks for robots stuck off the boundary; null = off."
     )
+    backend: Literal["numba", "numpy"] = Field(
+        "numba",
+        description="Sensing and pair forces: one compiled pass over a cell list (numba), or "
+        "the numpy reference (KD-tree pairs); the same law, equal up to rounding.",
+    )
+
+    @model_validator(mode="after")
+    def _one_of_each(self) -> Control:
+        kinds = [ix.kind for ix in self.interactions]
+        for kind in ("repulsion", "proximity"):
+            if kinds.count(kind) > 1:
+                raise ValueError(f"interactions: expected at most one {kind}, got {kinds.count(kind)}")
+        return self
 
 
 # ---------------------------------------------------------------- sensing

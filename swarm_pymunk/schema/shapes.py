@@ -86,9 +86,10 @@ class GeneralShapeBase(ShapeBase):
         "benchmarks/bench_tps.py).",
     )
     grid_resolution: Annotated[int, Field(ge=32, le=2000, strict=True)] = Field(
-        200,
-        description="Grid cells along the longer side of the shape's box (eval: grid); "
-        "the grid covers the box padded by a quarter of that side, exact outside.",
+        160,
+        description="Grid cells per longer side of the shape's box (eval: grid; |Δs| < 1e-3 "
+        "× that side near ∂S at 160). The grid covers the constraint points' box padded "
+        "by 0.2 × that side; exact evaluation outside.",
     )
     offset: NonNegativeFloat | None = Field(
         None,

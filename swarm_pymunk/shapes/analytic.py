@@ -158,12 +158,16 @@ class Star(Shape):
         """Return s (N,) and ∇s (N, 2); ∇s is 0 at the centre, where s is not differentiable."""
         d = np.asarray(q, dtype=float) - self.center
         r = np.hypot(d[:, 0], d[:, 1])
-        theta = np.arctan2(d[:, 1], d[:, 0])
-        arg = self.lobes * theta + self.phase
-        big_r = self.radius * (1.0 + self.amplitude * np.cos(arg))
-        d_r = -self.radius * self.amplitude * self.lobes * np.sin(arg)  # dR/dθ
         ok = r > _R_FLOOR
-        rs = np.maximum(r, _R_FLOOR)
+        rs = np.where(ok, r, 1.0)
+        # cos(kθ + θ0) and sin(kθ + θ0) from the k-th power of the unit vector: no trig per robot
+        z = (d[:, 0] + 1j * d[:, 1]) / rs
+        w = np.full(len(z), complex(math.cos(self.phase), math.sin(self.phase)))
+        for _ in range(self.lobes):
+            w = w * z
+        cos_arg, sin_arg = w.real, w.imag
+        big_r = self.radius * (1.0 + self.amplitude * cos_arg)
+        d_r = -self.radius * self.amplitude * self.lobes * sin_arg  # dR/dθ
         # ∇r = d / r, ∇θ = (−dy, dx) / r²
         gx = d[:, 0] / rs + d_r * d[:, 1] / rs**2
         gy = d[:, 1] / rs - d_r * d[:, 0] / rs**2

@@ -52,7 +52,7 @@ MAX_CONSTRAINT_POINTS = 6000
 """Above this the dense (m+3)² solve takes too long: refuse and ask for a larger spacing."""
 
 FRAME_POINTS = 64
-GRID_PAD = 0.25  # the grid covers the bounds padded by this fraction of the longer side
+GRID_PAD = 0.2  # grid and checks cover the constraint points' box padded by this × size
 _CACHE_SIZE = 16
 
 
@@ -77,7 +77,7 @@ class FittedShape(Shape):
         spacing: float,
         offset: float,
         eval_mode: str = "auto",
-        grid_resolution: int = 200,
+        grid_resolution: int = 160,
     ):
         self.field = field
         self.constraints = constraints
@@ -92,10 +92,7 @@ class FittedShape(Shape):
         self.eval_mode = eval_mode
         self.grid: GridField | None = None
         if eval_mode == "grid":
-            pad = GRID_PAD * self.size
-            x0, y0, x1, y1 = self._bounds
-            box = (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
-            self.grid = GridField(field, box, self.size / grid_resolution)
+            self.grid = GridField(field, self.check_box, self.size / grid_resolution)
         self.build_warnings: list[str] = []
 
     @property
@@ -119,6 +116,13 @@ class FittedShape(Shape):
         """Box of the boundary constraint points, metres."""
         return self._bounds
 
+    def boundary(self, resolution: int = 400) -> list[np.ndarray]:
+        """The zero set over `check_box` as polylines (M, 2), `resolution` cells a side.
+
+        Spurious components near the shape (see `zero_set_problems`) are included.
+        """
+        return _contour(self, self.check_box, resolution)[0]
+
     @property
     def constraint_points(self) -> np.ndarray:
         """All points the TPS went through, (m, 2): boundary, inside, outside, frame."""
@@ -131,6 +135,13 @@ class FittedShape(Shape):
         pts = np.concatenate([c.boundary, c.inside, c.outside])
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+
+    @property
+    def check_box(self) -> Bounds:
+        """`constraint_box` padded by GRID_PAD × `size`: the grid's and the checks' region."""
+        x0, y0, x1, y1 = self.constraint_box
+        pad = GRID_PAD * self.size
+        return (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
     @property
     def boundary_points(self) -> np.ndarray:
@@ -468,11 +479,29 @@ def _build_union(spec: spec_types.UnionShape, base: Path, path: str) -> Shape:
 # ---------------------------------------------------------------- checks (paper §7)
 
 
-def zero_set_problems(shape: FittedShape, resolution: int = 300) -> list[str]:
+def _contour(
+    shape: Shape, box: Bounds, resolution: int
+) -> tuple[list[np.ndarray], tuple[np.ndarray, np.ndarray, np.ndarray], float]:
+    """Zero-set polylines of `shape` on a grid over `box`; also the grid (x, y, s) and cell."""
+    import contourpy
+
+    x0, y0, x1, y1 = box
+    cell = max(x1 - x0, y1 - y0) / resolution
+    xs = np.linspace(x0, x1, max(int(round((x1 - x0) / cell)), 8) + 1)
+    ys = np.linspace(y0, y1, max(int(round((y1 - y0) / cell)), 8) + 1)
+    gx, gy = np.meshgrid(xs, ys)
+    s = shape.value(np.column_stack([gx.ravel(), gy.ravel()])).reshape(gx.shape)
+    gen = contourpy.contour_generator(gx, gy, s, line_type=contourpy.LineType.Separate)
+    lines = [np.asarray(line, dtype=float) for line in gen.lines(0.0) if len(line) >= 2]
+    return lines, (gx, gy, s), cell
+
+
+
+def zero_set_problems(shape: FittedShape, resolution: int = 240) -> list[str]:
     """Spurious zero-set components and traps of f = s² near a fitted shape.
 
-    Contours s = 0 over the box of the constraint points (the frame left out) padded by
-    GRID_PAD of the shape's longer side:
+    Contours s = 0 over `shape.check_box` (the constraint points' box, frame left out,
+    padded by GRID_PAD of the shape's longer side):
     a closed component whose every vertex is farther than 3 spacings from all boundary
     constraint points was made by no constraint point; a component that touches the
     region's edge means s < 0 there. Strict local minima of f on the same grid (3 × 3
@@ -481,27 +510,13 @@ def zero_set_problems(shape: FittedShape, resolution: int = 300) -> list[str]:
     Returns:
         Human-readable problems, empty when none was found.
     """
-    import contourpy
     from scipy.spatial import cKDTree
 
-    x0, y0, x1, y1 = shape.constraint_box
-    pad = GRID_PAD * shape.size
-    n = resolution
-    cell = (max(x1 - x0, y1 - y0) + 2 * pad) / n
-    xs = np.arange(x0 - pad, x1 + pad + 0.5 * cell, cell)
-    ys = np.arange(y0 - pad, y1 + pad + 0.5 * cell, cell)
-    gx, gy = np.meshgrid(xs, ys)
-    q = np.column_stack([gx.ravel(), gy.ravel()])
-    s_flat = shape.evaluate(q)[0]
-    s = s_flat.reshape(gx.shape)
+    lines, (gx, gy, s), cell = _contour(shape, shape.check_box, resolution)
     tree = cKDTree(shape.boundary_points)
     tol = 3.0 * shape.spacing + cell
     problems = []
-    gen = contourpy.contour_generator(gx, gy, s, line_type=contourpy.LineType.Separate)
-    for line in gen.lines(0.0):
-        line = np.asarray(line)
-        if len(line) < 2:
-            continue
+    for line in lines:
         dist = tree.query(line)[0]
         closed = np.allclose(line[0], line[-1])
         where = f"near ({line[:, 0].mean():.3g}, {line[:, 1].mean():.3g})"

@@ -1,0 +1,181 @@
+"""Compiled sensing + pair-force kernel (numba): one pass over a cell list per control tick.
+
+The same model as `sensing.Sensor` + `control.Controller` (the numpy reference, kept as the
+test oracle and as `control.backend: numpy`): robot i senses robots strictly within the
+sensing range, with noise and dropout drawn from the same counter-based hash of
+(seed, tick, i, j), and sums eq. 4 and eq. 5 over what it senses.
+
+Locality holds bit for bit: cells are a fixed grid anchored at the origin (cell size = the
+sensing range), and robot i visits its 3 × 3 cells in a fixed order and, within a cell,
+robots by index; so the terms i adds, and their order, depend only on the robots it senses.
+Results differ from the numpy reference only by floating-point rounding (another summation
+order).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+_OFFSET = np.int64(1 << 30)
+
+
+@njit(cache=True, inline="always")
+def _mix(x):  # noqa: ANN001, ANN202 - numba
+    x = x + np.uint64(0x9E3779B97F4A7C15)
+    x = (x ^ (x >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    x = (x ^ (x >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return x ^ (x >> np.uint64(31))
+
+
+@njit(cache=True, inline="always")
+def _uniform(h, i, j):  # noqa: ANN001, ANN202 - numba
+    """The same numbers as sensing.pair_uniforms, for the tick-and-stream hash h."""
+    x = _mix(h ^ np.uint64(i))
+    x = _mix(x ^ (np.uint64(j) * np.uint64(0xD6E8FEB86659FD93)))
+    return (np.float64(x >> np.uint64(11)) + 0.5) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True, inline="always")
+def _lower_bound(a, x):  # noqa: ANN001, ANN202 - numba
+    lo = 0
+    hi = a.shape[0]
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if a[mid] < x:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+@njit(cache=True, inline="always")
+def _ipow(x, n):  # noqa: ANN001, ANN202 - numba
+    """x ** n for a small non-negative integer n, by multiplications."""
+    out = 1.0
+    for _ in range(n):
+        out *= x
+    return out
+
+
+@njit(cache=True)
+def cell_order(q, alive, h):  # noqa: ANN001, ANN201 - numba
+    """Sort living robots by their cell key; returns (order, sorted keys)."""
+    n = q.shape[0]
+    keys = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        if alive[i]:
+            cx = np.int64(math.floor(q[i, 0] / h)) + _OFFSET
+            cy = np.int64(math.floor(q[i, 1] / h)) + _OFFSET
+            keys[i] = (cx << np.int64(31)) | cy
+        else:
+            keys[i] = np.iinfo(np.int64).max
+    order = np.argsort(keys, kind="mergesort")
+    return order, keys[order]
+
+
+@njit(cache=True)
+def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
+    q, alive, order, sorted_keys, sense_range,
+    noise_std, dropout, h_drop, h_n1, h_n2,
+    rep_on, delta, k1, gain1, smooth1, floor1,
+    prox_on, eps, band, k2, gain2, smooth2, floor2, adj_ptr, adj_idx,
+    want_energy,
+):
+    """Pair terms of eq. 3 for every living robot.
+
+    Returns:
+        acc: (N, 2) −Σ_j ∇_i g_ij, m/s².
+        rep_clips, prox_clips: pairs clipped at the floors.
+        min_dist: smallest true distance between robots in sensing range, m.
+        rep_energy: Σ over undirected pairs within δ of g (true positions) if want_energy.
+    """
+    n = q.shape[0]
+    acc = np.zeros((n, 2))
+    hcell = sense_range
+    r2max = sense_range * sense_range
+    rep_clips = 0
+    prox_clips = 0
+    min_d2 = np.inf
+    rep_energy = 0.0
+    m = sorted_keys.shape[0]
+    slope1 = gain1 * k1 * delta ** (-k1 - 1) if smooth1 else 0.0
+    val1 = gain1 * delta ** (-k1) if smooth1 else 0.0
+    slope2 = gain2 * k2 * band ** (-k2 - 1) if smooth2 else 0.0
+    inner = eps - band
+    for i in range(n):
+        if not alive[i]:
+            continue
+        xi = q[i, 0]
+        yi = q[i, 1]
+        cx = np.int64(math.floor(xi / hcell)) + _OFFSET
+        cy = np.int64(math.floor(yi / hcell)) + _OFFSET
+        ax = 0.0
+        ay = 0.0
+        for dx in range(-1, 2):
+            # the three cells (cx+dx, cy-1..cy+1) have consecutive keys: one search per row
+            first = ((cx + dx) << np.int64(31)) | (cy - 1)
+            last = ((cx + dx) << np.int64(31)) | (cy + 1)
+            lo = _lower_bound(sorted_keys, first)
+            hi = lo
+            while hi < m and sorted_keys[hi] <= last:
+                hi += 1
+            for p in range(lo, hi):
+                j = order[p]
+                if j == i:
+                    continue
+                rx = xi - q[j, 0]
+                ry = yi - q[j, 1]
+                d2 = rx * rx + ry * ry
+                if d2 >= r2max:
+                    continue
+                if d2 < min_d2:
+                    min_d2 = d2
+                if want_energy and rep_on and j > i and d2 < delta * delta:
+                    rc = max(math.sqrt(d2), floor1)
+                    g = gain1 * _ipow(1.0 / rc, k1)
+                    if smooth1:
+                        g = g - val1 + slope1 * (rc - delta)
+                    rep_energy += g
+                if dropout > 0.0 and _uniform(h_drop, i, j) < dropout:
+                    continue
+                if noise_std > 0.0:
+                    u1 = _uniform(h_n1, i, j)
+                    u2 = _uniform(h_n2, i, j)
+                    rad = noise_std * math.sqrt(-2.0 * math.log(u1))
+                    ang = 2.0 * math.pi * u2
+                    rx = rx + rad * math.cos(ang)
+                    ry = ry + rad * math.sin(ang)
+                r = math.sqrt(rx * rx + ry * ry)
+                if r > 0.0:
+                    ux = rx / r
+                    uy = ry / r
+                else:
+                    ux = 1.0 if i < j else -1.0
+                    uy = 0.0
+                if rep_on and r < delta:
+                    if r < floor1:
+                        rep_clips += 1
+                    rc = max(r, floor1)
+                    mag = gain1 * k1 * _ipow(1.0 / rc, k1 + 1) - slope1
+                    ax += mag * ux
+                    ay += mag * uy
+                if prox_on and r >= inner:
+                    is_edge = False
+                    for e in range(adj_ptr[i], adj_ptr[i + 1]):
+                        if adj_idx[e] == j:
+                            is_edge = True
+                            break
+                    if is_edge:
+                        gap = eps - r
+                        if gap < floor2:
+                            prox_clips += 1
+                        gc = max(gap, floor2)
+                        mag = gain2 * k2 * _ipow(1.0 / gc, k2 + 1) - slope2
+                        ax -= mag * ux
+                        ay -= mag * uy
+        acc[i, 0] = ax
+        acc[i, 1] = ay
+    return acc, rep_clips, prox_clips, math.sqrt(min_d2), rep_energy
