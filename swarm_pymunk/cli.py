@@ -24,6 +24,10 @@ EXAMPLES = {
   swarm-pymunk check my.yaml --set robots.count=120""",
     "schema": """examples:
   swarm-pymunk schema > scenario.schema.json""",
+    "bench": """examples:
+  swarm-pymunk bench
+  swarm-pymunk bench --sizes 1000 --json renders/bench.json
+  swarm-pymunk bench --sizes 1000 --memory""",
 }
 
 
@@ -74,6 +78,14 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(check)
 
     add("schema", "print the JSON Schema of scenario files")
+
+    bench = add("bench", "time the tick against bare pymunk for 100 to 10,000 robots")
+    bench.add_argument("--sizes", default="100,1000,10000", help="comma-separated robot counts")
+    bench.add_argument("--json", help="also write the figures to this JSON file")
+    bench.add_argument(
+        "--memory", action="store_true",
+        help="also measure peak resident memory of a 1,000-robot, 600 s run (takes minutes)",
+    )
     return parser
 
 
@@ -101,7 +113,28 @@ def _dispatch(args: argparse.Namespace) -> int:
         return _check(args)
     if args.command == "run":
         return _run(args)
+    if args.command == "bench":
+        return _bench(args)
     raise AssertionError(args.command)  # argparse admits only the commands above
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from swarm_pymunk.bench import memory_run, run_bench
+
+    try:
+        sizes = tuple(int(x) for x in args.sizes.split(",") if x.strip())
+    except ValueError:
+        raise ScenarioError("--sizes", f"expected comma-separated integers, got {args.sizes!r}") from None
+    if not sizes or min(sizes) < 2:
+        raise ScenarioError("--sizes", f"expected robot counts of at least 2, got {args.sizes!r}")
+    report = run_bench(sizes)
+    if args.memory:
+        report["memory"] = memory_run()
+        print(f"memory: {report['memory']}")
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(report, indent=2))
+    return 0
 
 
 def _overrides(sets: list[str]) -> dict[str, Any]:

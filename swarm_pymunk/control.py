@@ -12,6 +12,7 @@ proximity clips the gap ε − r below `floor` (default ε'/50); each clipped pa
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -105,7 +106,8 @@ class ControlOutput:
         grad_s: (N, 2) its gradient.
         repulsion_clips: pairs clipped at the repulsion floor this tick.
         proximity_clips: edges clipped at the proximity floor this tick.
-        min_distance: smallest true distance between robots within sensing range, m.
+        min_distance: smallest true distance between robots found this tick, m: exact whenever
+            it is below the sensing range (numpy) or the repulsion reach (compiled), else inf.
         repulsion_energy: Σ g of eq. 4 over pairs within δ (true positions), when asked for.
     """
 
@@ -149,6 +151,7 @@ class Controller:
         counts = np.bincount(both[:, 0], minlength=self.n) if len(both) else np.zeros(self.n, int)
         self.adj_ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
         self.adj_idx = (self.edge_keys % self.n).astype(np.int64) if len(both) else np.zeros(0, np.int64)
+        self._order: np.ndarray | None = None  # last cell order (a warm start for the sort)
 
     def _shape_and_damping(self, q: np.ndarray, v: np.ndarray, shape: Shape):
         s, grad_s = shape.evaluate(q)
@@ -184,13 +187,18 @@ class Controller:
         s, grad_s, u = self._shape_and_damping(q, v, shape)
         if sensor.range <= 0 or self.n < 2:
             return ControlOutput(u, s, grad_s, 0, 0, float("inf"), 0.0 if want_energy else None)
-        order, keys = kernels.cell_order(q, alive, sensor.range)
         rep, prox = self.repulsion, self.proximity
+        if rep is not None:
+            cell = min(rep.delta + 6.0 * math.sqrt(2.0) * sensor.noise_std, sensor.range)
+            if self._order is None or len(self._order) != len(q):
+                self._order = np.arange(len(q), dtype=np.int64)
+            order, keys = kernels.cell_order(q, alive, cell, self._order)
+            self._order = order
+        else:
+            cell, order, keys = 1.0, _NO_ORDER, _NO_KEYS
         acc, rc, pc, dmin, e_rep = kernels.pair_accelerations(
-            q, alive, order, keys, sensor.range,
-            sensor.noise_std, sensor.dropout,
-            stream_hash(sensor.seed, tick, 1), stream_hash(sensor.seed, tick, 2),
-            stream_hash(sensor.seed, tick, 3),
+            q, alive, order, keys, cell, sensor.range,
+            sensor.noise_std, sensor.dropout, *_hashes(sensor, tick),
             rep is not None, *(_rep_args(rep)),
             prox is not None and len(self.edges) > 0, *(_prox_args(prox)),
             self.adj_ptr, self.adj_idx, want_energy,
@@ -224,6 +232,17 @@ class Controller:
         e = e[ok]
         r = np.hypot(*(q[e[:, 0]] - q[e[:, 1]]).T)
         return float(law.potential(r[r >= law.epsilon - law.band]).sum())
+
+
+def _hashes(sensor: Sensor, tick: int) -> tuple[np.uint64, np.uint64, np.uint64]:
+    if sensor.noise_std == 0 and sensor.dropout == 0:
+        return _NO_HASH
+    return tuple(np.uint64(stream_hash(sensor.seed, tick, k)) for k in (1, 2, 3))
+
+
+_NO_HASH = (np.uint64(0), np.uint64(0), np.uint64(0))
+_NO_ORDER = np.zeros(0, dtype=np.int64)
+_NO_KEYS = np.zeros(0, dtype=np.int64)
 
 
 def _rep_args(law: RepulsionLaw | None) -> tuple:

@@ -5,11 +5,15 @@ test oracle and as `control.backend: numpy`): robot i senses robots strictly wit
 sensing range, with noise and dropout drawn from the same counter-based hash of
 (seed, tick, i, j), and sums eq. 4 and eq. 5 over what it senses.
 
-Locality holds bit for bit: cells are a fixed grid anchored at the origin (cell size = the
-sensing range), and robot i visits its 3 × 3 cells in a fixed order and, within a cell,
-robots by index; so the terms i adds, and their order, depend only on the robots it senses.
+Only what the law uses is visited: for repulsion, robots within δ (a cell list of cell size
+δ, plus 6 noise standard deviations when sensing is noisy); for proximity, each robot's G_d
+neighbours. Both count a neighbour only if it is within sensing range, as `Sensor` does.
+
+Locality holds bit for bit: cells are a fixed grid anchored at the origin, and robot i visits
+its 3 × 3 cells in a fixed order and, within a cell, robots by index, then its G_d neighbours
+by index; so the terms i adds, and their order, depend only on the robots it senses.
 Results differ from the numpy reference only by floating-point rounding (another summation
-order).
+order), and, with noise, when a reading is off by more than 6 standard deviations.
 """
 
 from __future__ import annotations
@@ -61,8 +65,13 @@ def _ipow(x, n):  # noqa: ANN001, ANN202 - numba
 
 
 @njit(cache=True)
-def cell_order(q, alive, h):  # noqa: ANN001, ANN201 - numba
-    """Sort living robots by their cell key; returns (order, sorted keys)."""
+def cell_order(q, alive, h, order):  # noqa: ANN001, ANN201 - numba
+    """Sort robots by (cell key, index); returns (order, sorted keys).
+
+    `order` is the previous tick's permutation (any permutation of 0..N-1 is correct): robots
+    move little between ticks, so an insertion sort from it is close to O(N). The result is
+    the same whatever permutation it starts from, because (key, index) is a total order.
+    """
     n = q.shape[0]
     keys = np.empty(n, dtype=np.int64)
     for i in range(n):
@@ -72,13 +81,48 @@ def cell_order(q, alive, h):  # noqa: ANN001, ANN201 - numba
             keys[i] = (cx << np.int64(31)) | cy
         else:
             keys[i] = np.iinfo(np.int64).max
-    order = np.argsort(keys, kind="mergesort")
-    return order, keys[order]
+    out = order.copy()
+    sk = np.empty(n, dtype=np.int64)
+    for a in range(n):
+        sk[a] = keys[out[a]]
+    moves = 0
+    for a in range(1, n):
+        idx = out[a]
+        key = sk[a]
+        b = a - 1
+        while b >= 0 and (sk[b] > key or (sk[b] == key and out[b] > idx)):
+            sk[b + 1] = sk[b]
+            out[b + 1] = out[b]
+            b -= 1
+            moves += 1
+        sk[b + 1] = key
+        out[b + 1] = idx
+        if moves > 64 * n:  # far from sorted (first tick, big jumps): sort from scratch
+            out = np.argsort(keys, kind="mergesort")
+            for c in range(n):
+                sk[c] = keys[out[c]]
+            break
+    return out, sk
+
+
+@njit(cache=True, inline="always")
+def _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2):  # noqa: ANN001, ANN202
+    """Robot i's reading of q_i − q_j: (seen, rx, ry) after dropout and noise."""
+    if dropout > 0.0 and _uniform(h_drop, i, j) < dropout:
+        return False, rx, ry
+    if noise_std > 0.0:
+        u1 = _uniform(h_n1, i, j)
+        u2 = _uniform(h_n2, i, j)
+        rad = noise_std * math.sqrt(-2.0 * math.log(u1))
+        ang = 2.0 * math.pi * u2
+        rx = rx + rad * math.cos(ang)
+        ry = ry + rad * math.sin(ang)
+    return True, rx, ry
 
 
 @njit(cache=True)
 def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
-    q, alive, order, sorted_keys, sense_range,
+    q, alive, order, sorted_keys, cell, sense_range,
     noise_std, dropout, h_drop, h_n1, h_n2,
     rep_on, delta, k1, gain1, smooth1, floor1,
     prox_on, eps, band, k2, gain2, smooth2, floor2, adj_ptr, adj_idx,
@@ -86,96 +130,108 @@ def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
 ):
     """Pair terms of eq. 3 for every living robot.
 
+    Repulsion visits the robots in the 3 × 3 cells of size `cell` around each robot (cell >=
+    δ, plus a margin for noise); proximity visits each robot's G_d neighbours. Either counts
+    only neighbours strictly within `sense_range` (true distance), as `Sensor` does.
+
     Returns:
         acc: (N, 2) −Σ_j ∇_i g_ij, m/s².
         rep_clips, prox_clips: pairs clipped at the floors.
-        min_dist: smallest true distance between robots in sensing range, m.
+        min_dist: smallest true distance below `cell` between robots (inf when none), m.
         rep_energy: Σ over undirected pairs within δ of g (true positions) if want_energy.
     """
     n = q.shape[0]
     acc = np.zeros((n, 2))
-    hcell = sense_range
     r2max = sense_range * sense_range
+    c2 = cell * cell
     rep_clips = 0
     prox_clips = 0
     min_d2 = np.inf
     rep_energy = 0.0
     m = sorted_keys.shape[0]
-    slope1 = gain1 * k1 * delta ** (-k1 - 1) if smooth1 else 0.0
-    val1 = gain1 * delta ** (-k1) if smooth1 else 0.0
-    slope2 = gain2 * k2 * band ** (-k2 - 1) if smooth2 else 0.0
+    slope1 = gain1 * k1 * _ipow(1.0 / delta, k1 + 1) if smooth1 else 0.0
+    val1 = gain1 * _ipow(1.0 / delta, k1) if smooth1 else 0.0
+    slope2 = gain2 * k2 * _ipow(1.0 / band, k2 + 1) if smooth2 else 0.0
     inner = eps - band
     for i in range(n):
         if not alive[i]:
             continue
         xi = q[i, 0]
         yi = q[i, 1]
-        cx = np.int64(math.floor(xi / hcell)) + _OFFSET
-        cy = np.int64(math.floor(yi / hcell)) + _OFFSET
         ax = 0.0
         ay = 0.0
-        for dx in range(-1, 2):
-            # the three cells (cx+dx, cy-1..cy+1) have consecutive keys: one search per row
-            first = ((cx + dx) << np.int64(31)) | (cy - 1)
-            last = ((cx + dx) << np.int64(31)) | (cy + 1)
-            lo = _lower_bound(sorted_keys, first)
-            hi = lo
-            while hi < m and sorted_keys[hi] <= last:
-                hi += 1
-            for p in range(lo, hi):
-                j = order[p]
-                if j == i:
-                    continue
-                rx = xi - q[j, 0]
-                ry = yi - q[j, 1]
-                d2 = rx * rx + ry * ry
-                if d2 >= r2max:
-                    continue
-                if d2 < min_d2:
-                    min_d2 = d2
-                if want_energy and rep_on and j > i and d2 < delta * delta:
-                    rc = max(math.sqrt(d2), floor1)
-                    g = gain1 * _ipow(1.0 / rc, k1)
-                    if smooth1:
-                        g = g - val1 + slope1 * (rc - delta)
-                    rep_energy += g
-                if dropout > 0.0 and _uniform(h_drop, i, j) < dropout:
-                    continue
-                if noise_std > 0.0:
-                    u1 = _uniform(h_n1, i, j)
-                    u2 = _uniform(h_n2, i, j)
-                    rad = noise_std * math.sqrt(-2.0 * math.log(u1))
-                    ang = 2.0 * math.pi * u2
-                    rx = rx + rad * math.cos(ang)
-                    ry = ry + rad * math.sin(ang)
-                r = math.sqrt(rx * rx + ry * ry)
-                if r > 0.0:
-                    ux = rx / r
-                    uy = ry / r
-                else:
-                    ux = 1.0 if i < j else -1.0
-                    uy = 0.0
-                if rep_on and r < delta:
+        if rep_on:
+            cx = np.int64(math.floor(xi / cell)) + _OFFSET
+            cy = np.int64(math.floor(yi / cell)) + _OFFSET
+            for dx in range(-1, 2):
+                # cells (cx+dx, cy-1..cy+1) have consecutive keys: one search per row
+                first = ((cx + dx) << np.int64(31)) | (cy - 1)
+                last = ((cx + dx) << np.int64(31)) | (cy + 1)
+                p = _lower_bound(sorted_keys, first)
+                while p < m and sorted_keys[p] <= last:
+                    j = order[p]
+                    p += 1
+                    if j == i:
+                        continue
+                    rx = xi - q[j, 0]
+                    ry = yi - q[j, 1]
+                    d2 = rx * rx + ry * ry
+                    if d2 >= c2 or d2 >= r2max:
+                        continue
+                    if d2 < min_d2:
+                        min_d2 = d2
+                    if want_energy and j > i and d2 < delta * delta:
+                        rc = max(math.sqrt(d2), floor1)
+                        g = gain1 * _ipow(1.0 / rc, k1)
+                        if smooth1:
+                            g = g - val1 + slope1 * (rc - delta)
+                        rep_energy += g
+                    seen, rx, ry = _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2)
+                    if not seen:
+                        continue
+                    r = math.sqrt(rx * rx + ry * ry)
+                    if r >= delta:
+                        continue
+                    if r > 0.0:
+                        ux = rx / r
+                        uy = ry / r
+                    else:
+                        ux = 1.0 if i < j else -1.0
+                        uy = 0.0
                     if r < floor1:
                         rep_clips += 1
                     rc = max(r, floor1)
                     mag = gain1 * k1 * _ipow(1.0 / rc, k1 + 1) - slope1
                     ax += mag * ux
                     ay += mag * uy
-                if prox_on and r >= inner:
-                    is_edge = False
-                    for e in range(adj_ptr[i], adj_ptr[i + 1]):
-                        if adj_idx[e] == j:
-                            is_edge = True
-                            break
-                    if is_edge:
-                        gap = eps - r
-                        if gap < floor2:
-                            prox_clips += 1
-                        gc = max(gap, floor2)
-                        mag = gain2 * k2 * _ipow(1.0 / gc, k2 + 1) - slope2
-                        ax -= mag * ux
-                        ay -= mag * uy
+        if prox_on:
+            for e in range(adj_ptr[i], adj_ptr[i + 1]):
+                j = adj_idx[e]
+                if not alive[j]:
+                    continue
+                rx = xi - q[j, 0]
+                ry = yi - q[j, 1]
+                if rx * rx + ry * ry >= r2max:
+                    continue
+                seen, rx, ry = _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2)
+                if not seen:
+                    continue
+                r = math.sqrt(rx * rx + ry * ry)
+                if r < inner:
+                    continue
+                if r > 0.0:
+                    ux = rx / r
+                    uy = ry / r
+                else:
+                    ux = 1.0 if i < j else -1.0
+                    uy = 0.0
+                gap = eps - r
+                if gap < floor2:
+                    prox_clips += 1
+                gc = max(gap, floor2)
+                mag = gain2 * k2 * _ipow(1.0 / gc, k2 + 1) - slope2
+                ax -= mag * ux
+                ay -= mag * uy
         acc[i, 0] = ax
         acc[i, 1] = ay
     return acc, rep_clips, prox_clips, math.sqrt(min_d2), rep_energy

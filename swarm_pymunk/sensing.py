@@ -51,12 +51,20 @@ def _splitmix64(x: np.ndarray) -> np.ndarray:
         return x ^ (x >> np.uint64(31))
 
 
-def stream_hash(seed: int, tick: int, stream: int) -> np.uint64:
-    """The per-(seed, tick, stream) key that pair hashes start from."""
-    with np.errstate(over="ignore"):
-        salt = (stream * 0x632BE59BD9B4E019) & 0xFFFFFFFFFFFFFFFF
-        h = _splitmix64(np.uint64(seed & 0xFFFFFFFFFFFFFFFF) ^ np.uint64(salt))
-        return _splitmix64(h ^ np.uint64(tick & 0xFFFFFFFFFFFFFFFF))
+def _mix_int(x: int) -> int:
+    """splitmix64 on a Python int (the same bits as `_splitmix64`)."""
+    m = 0xFFFFFFFFFFFFFFFF
+    x = (x + 0x9E3779B97F4A7C15) & m
+    x = ((x ^ (x >> 30)) * 0xBF58476D1CE4E5B9) & m
+    x = ((x ^ (x >> 27)) * 0x94D049BB133111EB) & m
+    return x ^ (x >> 31)
+
+
+def stream_hash(seed: int, tick: int, stream: int) -> int:
+    """The per-(seed, tick, stream) key that pair hashes start from, as a uint64 value."""
+    m = 0xFFFFFFFFFFFFFFFF
+    h = _mix_int((seed & m) ^ ((stream * 0x632BE59BD9B4E019) & m))
+    return _mix_int(h ^ (tick & m))
 
 
 def pair_uniforms(
@@ -66,7 +74,7 @@ def pair_uniforms(
 
     Returns (P,) float64. Counter-based, so the value for a pair never depends on other pairs.
     """
-    h = stream_hash(seed, tick, stream)
+    h = np.uint64(stream_hash(seed, tick, stream))
     with np.errstate(over="ignore"):
         x = _splitmix64(h ^ src.astype(np.uint64))
         x = _splitmix64(x ^ (dst.astype(np.uint64) * np.uint64(0xD6E8FEB86659FD93)))

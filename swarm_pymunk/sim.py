@@ -203,7 +203,10 @@ class _Loop:
         self.max_force = scenario.control.max_force
         self.friction = scenario.physics.ground_friction > 0
         self.compiled = scenario.control.backend == "numba"
+        self.explore = scenario.control.exploration is not None
+        self.all_alive = True
         self.last = None  # this tick's ControlOutput, when the tick is also a frame
+        self.force_log: list[np.ndarray] | None = None  # per-step forces, for the benchmark
 
     # ---------------------------------------------------------------- main loop
 
@@ -228,6 +231,8 @@ class _Loop:
             if record_due:
                 self._record()
             force = self.world.floor_friction(self.v, self.force) if self.friction else self.force
+            if self.force_log is not None:
+                self.force_log.append(force.copy())
             self.world.write_forces(force)
             self.world.step()
             if bar is not None and (k + 1) % chunk == 0:
@@ -242,15 +247,9 @@ class _Loop:
 
     def _control(self) -> None:
         q, v, alive = self.q, self.v, self.alive
-        speed2 = np.einsum("ij,ij->i", v, v)
-        bad = alive & ~(np.isfinite(speed2) & np.isfinite(q).all(axis=1) & (speed2 <= self.max_speed2))
-        if bad.any():
-            i = int(np.flatnonzero(bad)[0])
-            sp = math.sqrt(speed2[i]) if np.isfinite(speed2[i]) else float("nan")
-            raise BlowUp(
-                f"blow-up at t = {self.t:.4g} s: robot {i} has speed {sp:.4g} m/s "
-                f"(physics.max_speed = {self.sc.physics.max_speed}) or a non-finite state"
-            )
+        speed2 = v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1]  # removed robots keep finite stale values
+        if not (speed2.max() <= self.max_speed2 and math.isfinite(q.sum())):
+            self._blow_up(speed2)
         if self.schedule and self.schedule[0].at != "converged" and self.t >= self.schedule[0].at - 1e-9:
             self._switch_shape()
         want_energy = self.step_index % self.rec == 0
@@ -259,19 +258,31 @@ class _Loop:
         else:
             out = self.ctl(q, v, self.sensor.sense(q, alive, self.tick), self.shape)
         self.last = out if want_energy else None
-        self.min_sep = min(self.min_sep, out.min_distance)
+        if out.min_distance < self.min_sep:
+            self.min_sep = out.min_distance
         self.rep_clips += out.repulsion_clips
         self.prox_clips += out.proximity_clips
         u = out.u
-        u[~alive] = 0.0
-        dist = np.abs(out.s) / np.maximum(np.hypot(out.grad_s[:, 0], out.grad_s[:, 1]), 1e-12)
-        if self.sc.control.exploration is not None:
-            self._explore(dist, speed2)
-        if self.schedule and self.schedule[0].at == "converged":
-            if np.all(dist[alive] < self.tol) and np.all(speed2[alive] < self.speed_tol**2):
+        if not self.all_alive:
+            u[~alive] = 0.0
+        converged_due = bool(self.schedule) and self.schedule[0].at == "converged"
+        if self.explore or converged_due:
+            dist = np.abs(out.s) / np.maximum(np.hypot(out.grad_s[:, 0], out.grad_s[:, 1]), 1e-12)
+            if self.explore:
+                self._explore(dist, speed2)
+            if converged_due and np.all(dist[alive] < self.tol) and np.all(speed2[alive] < self.speed_tol**2):
                 self._switch_shape()
         self.force = actuate(u, self.st.nominal_mass, self.max_force)
         self.tick += 1
+
+    def _blow_up(self, speed2: np.ndarray) -> None:
+        bad = self.alive & ~(np.isfinite(speed2) & np.isfinite(self.q).all(axis=1) & (speed2 <= self.max_speed2))
+        i = int(np.flatnonzero(bad)[0]) if bad.any() else -1
+        sp = math.sqrt(speed2[i]) if np.isfinite(speed2[i]) else float("nan")
+        raise BlowUp(
+            f"blow-up at t = {self.t:.4g} s: robot {i} has speed {sp:.4g} m/s "
+            f"(physics.max_speed = {self.sc.physics.max_speed}) or a non-finite state"
+        )
 
     def _switch_shape(self) -> None:
         self.last = None  # this tick's field values belong to the old target
@@ -302,6 +313,7 @@ class _Loop:
                 who = np.sort(self.rng.choice(living, size=min(ev.count, len(living)), replace=False))
             self.world.remove(who)
             self.alive[who] = False
+            self.all_alive = bool(self.alive.all())
             self.force[who] = 0.0
             self.log.append({"t": self.t, "kind": "remove_robots", "robots": who.tolist()})
         else:
@@ -328,7 +340,9 @@ class _Loop:
         self.alv[f] = alive
         qa, va = q[alive], self.v[alive]
         last, self.last = self.last, None
-        if last is not None and last.s.shape[0] == len(q):  # the control tick at this state
+        if last is None and self.compiled:  # a frame between control ticks: evaluate afresh
+            last = self.ctl.compiled(q, self.v, alive, self.sensor, self.tick, self.shape, True)
+        if last is not None:  # field values at this very state
             s, g = last.s[alive], last.grad_s[alive]
         else:
             s, g = self.shape.evaluate(qa)

@@ -172,6 +172,18 @@ def test_saved_result_renders_the_same_frames(small_result, tmp_path):
         assert np.array_equal(a.render(k), b.render(k))
 
 
+def test_trails_do_not_depend_on_the_order_frames_are_drawn(small_result):
+    for color_by in ("state", "robot"):
+        seq = FrameRenderer(small_result, size=(160, 120), trails=0.8, color_by=color_by)
+        frames = [seq.render(k).copy() for k in range(21)]
+        jump = FrameRenderer(small_result, size=(160, 120), trails=0.8, color_by=color_by)
+        for k in (20, 5, 6, 14, 0, 13):
+            assert np.array_equal(jump.render(k), frames[k]), (color_by, k)
+    # and the trail is really there: frame 10 differs from the same frame without trails
+    bare = FrameRenderer(small_result, size=(160, 120), trails=0.0, color_by="robot").render(10)
+    assert np.abs(frames[10].astype(int) - bare).sum() > 1000
+
+
 def test_layers_change_the_picture(small_result):
     full = FrameRenderer(small_result, size=(200, 150)).render(10).copy()
     bare = FrameRenderer(small_result, size=(200, 150), show=["robots"]).render(10)

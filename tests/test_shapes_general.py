@@ -221,9 +221,9 @@ def test_local_minimum_off_the_boundary_is_warned():
 
 def test_spurious_zero_set_component_is_warned():
     block = {"kind": "tps", "boundary": [circle_points((0, 0), 4, 24)], "constraints": [[12.0, 0, -0.5]]}
-    with pytest.warns(ScenarioWarning, match=r"a component no constraint point made near \(8"):
+    with pytest.warns(ScenarioWarning, match=r"a component no constraint point made near \(12"):
         shape = build(block)
-    assert shape.value(np.array([[12.0, 0.0]]))[0] == pytest.approx(-0.5, abs=1e-9)
+    assert shape.evaluate_exact(np.array([[12.0, 0.0]]))[0][0] == pytest.approx(-0.5, abs=1e-9)
 
 
 def test_clean_shapes_build_without_warnings():

@@ -216,3 +216,10 @@ def test_assert_formation_edges_kept_names_the_broken_edge():
     assert "edge (2, 3): 5 m" in msg and "edge (3, 4): 5 m" in msg
     with pytest.raises(AssertionError, match="no proximity edge"):
         assert_formation(make_result(on_circle(12)), edges_kept=1.0)
+
+
+def test_assert_formation_fails_when_no_robot_is_left():
+    res = make_result(on_circle(4))
+    res.alive[-1] = False
+    with pytest.raises(AssertionError, match="no robot is alive at the end"):
+        assert_formation(res, boundary_error_max=1.0)

@@ -122,6 +122,7 @@ def test_missing_golden_is_written_and_fails_once_then_passes(pytester, inner):
     assert "wall_time" not in data["metrics"]  # machine-dependent: never stored
     assert data["metrics"]["contacts"] == 100
     assert golden.read_text().startswith("# swarm_pymunk formation golden")
+    assert "# Regenerate: pytest test_form.py --force-regen" in golden.read_text()
     run().assert_outcomes(passed=1)
 
 
@@ -233,6 +234,52 @@ def test_basename_and_tolerance_arguments(pytester):
         json.dumps({"final": (circle() + 0.05).tolist(), "metrics": METRICS})
     )
     pytester.runpytest(*args).assert_outcomes(passed=1)  # 0.07 m < tolerance 0.1 m
+
+
+# ---------------------------------------------------------------- compare_golden directly
+
+
+def record(final, metrics=None, removed=()):
+    from swarm_pymunk.testing.golden import FORMAT
+
+    return {
+        "format": FORMAT,
+        "seed": 0,
+        "duration": 1.0,
+        "final_time": 1.0,
+        "status": "completed",
+        "robots": len(final),
+        "removed": list(removed),
+        "metrics": dict(metrics if metrics is not None else {"converged_time": None}),
+        "positions": np.asarray(final).tolist(),
+    }
+
+
+def test_compare_golden_reports_removed_robots_and_counts():
+    from swarm_pymunk.testing import compare_golden
+
+    full = circle()
+    problems = compare_golden(record(full[:7], removed=[7]), record(full))
+    assert "robots: obtained 7, golden 8" in problems
+    assert "removed: obtained [7], golden []" in problems
+    assert any("7 robots obtained, 8 in the golden" in p for p in problems)
+
+
+def test_compare_golden_metric_rules():
+    from swarm_pymunk.testing import compare_golden
+
+    g = record(circle(), {"converged_time": 12.0, "phi_S": float("nan"), "n_alive": 8})
+    same = record(circle(), {"converged_time": 12.05, "phi_S": float("nan"), "n_alive": 8})
+    assert compare_golden(same, g, frame=0.1) == []  # within one frame; NaN matches NaN
+    late = record(circle(), {"converged_time": 12.5, "phi_S": float("nan"), "n_alive": 8})
+    assert any("converged_time" in p for p in compare_golden(late, g, frame=0.1))
+    never = record(circle(), {"converged_time": None, "phi_S": float("nan"), "n_alive": 8})
+    assert any("converged_time: obtained None" in p for p in compare_golden(never, g))
+    extra = record(circle(), {"converged_time": 12.0, "phi_S": float("nan"), "n_alive": 8, "x": 1})
+    assert compare_golden(extra, g) == ["metric x: 1 is new (not in the golden)"]
+    # per-metric overrides: None skips, a pair replaces (rtol, atol)
+    assert compare_golden(extra, g, metric_tolerances={"x": None}) == []
+    assert compare_golden(late, g, metric_tolerances={"converged_time": (0.0, 1.0)}) == []
 
 
 # ---------------------------------------------------------------- run_scenario

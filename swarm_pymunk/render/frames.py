@@ -8,6 +8,7 @@ The fixed layers (background, heat map, obstacles, arena, boundary) come from
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -19,7 +20,7 @@ from swarm_pymunk.render.data import (
     shape_indices,
 )
 from swarm_pymunk.render.glyphs import atlas
-from swarm_pymunk.render.raster import Canvas
+from swarm_pymunk.render.raster import Canvas, Layer
 from swarm_pymunk.render.static import static_layer
 from swarm_pymunk.render.style import Style, robot_palette
 from swarm_pymunk.render.trails import Trails
@@ -30,6 +31,15 @@ LAYERS = ("robots", "trails", "boundary", "edges", "sensing", "heatmap", "hud", 
 """Layer names of `render.show`."""
 
 COLOR_BY = ("state", "robot")
+
+
+@dataclass(frozen=True, slots=True)
+class _Moving:
+    """What a saved frame draws above the trails, and the state the HUD reports."""
+
+    alive: np.ndarray  # (N,) bool
+    dist: np.ndarray  # (N,) distance to ∂S, m (NaN for removed robots)
+    layers: tuple[Layer, ...]  # edges, sensing rings, robots: in drawing order
 
 
 def check_layers(show: Iterable[str]) -> frozenset[str]:
@@ -100,6 +110,7 @@ class FrameRenderer:
         self.band = float(prox[0].band_width) if prox else None
         self.delta = max((float(ix.range) for ix in rep), default=None)
         self._static: dict[int, np.ndarray] = {}
+        self._shown: int | None = None  # saved frame now in the canvas
         self._atlas = atlas(self.style.font_px) if "hud" in self.show else None
         self._trails = None
         if "trails" in self.show and self.trails > 0:
@@ -139,36 +150,25 @@ class FrameRenderer:
 
         Returns:
             (height, width, 3) uint8, y up on screen: a view of a buffer that the next call
-            reuses (copy it to keep it).
+            reuses (copy it to keep it; do not write to it).
         """
         k = int(index)
+        if self._shown == k:
+            # A frame is a function of k alone, and video frames repeat k whenever the
+            # video shows saved frames more often than they were saved (default: 3×).
+            return self.canvas.rgb
+        self._shown = None
         si = int(self.shape_index[k])
         self.background(si)
         self.canvas.reset(self._static[si])
-        pos = np.asarray(self.positions[k], dtype=float)
-        alive = self.alive[k] & np.isfinite(pos).all(axis=1)
-        shape = self.shapes[si]
-        dist = np.full(self.n, np.nan)
-        if alive.any():
-            dist[alive] = boundary_distance(shape, pos[alive])
         if self._trails is not None:
             self._trails.draw(k)
-        if "edges" in self.show:
-            self._draw_edges(pos, alive)
-        px = self.view.to_pixel(pos[alive])
-        if "sensing" in self.show and self.ring_radius > 0:
-            s = self.style
-            self.canvas.rings(
-                px,
-                self.ring_radius * self.view.scale,
-                s.sensing_width,
-                s.sensing,
-                s.sensing_alpha,
-            )
-        if "robots" in self.show:
-            self._draw_robots(px, np.flatnonzero(alive), dist[alive])
+        state = self._moving(k)
+        for layer in state.layers:
+            self.canvas.draw(layer)
         if "hud" in self.show:
-            self._draw_hud(k, si, alive, dist)
+            self._draw_hud(k, si, state.alive, state.dist)
+        self._shown = k
         return self.canvas.rgb
 
     def render_rgbx(self, index: int) -> np.ndarray:
@@ -191,12 +191,31 @@ class FrameRenderer:
         off = np.asarray(s.off_boundary, dtype=np.float32)
         return np.where((dist <= self.tolerance)[:, None], on, off)
 
-    def _draw_robots(self, px: np.ndarray, ids: np.ndarray, dist: np.ndarray) -> None:
+    def _moving(self, k: int) -> _Moving:
+        """Edges, rings and robots of saved frame k, and the state the HUD reports."""
+        pos = np.asarray(self.positions[k], dtype=float)
+        alive = self.alive[k] & np.isfinite(pos).all(axis=1)
+        dist = np.full(self.n, np.nan)
+        if alive.any():
+            dist[alive] = boundary_distance(self.shapes[int(self.shape_index[k])], pos[alive])
+        layers = []
+        if "edges" in self.show:
+            layers.append(self._edges(pos, alive))
+        px = self.view.to_pixel(pos[alive])
+        s = self.style
+        if "sensing" in self.show and self.ring_radius > 0:
+            r = self.ring_radius * self.view.scale
+            layers.append(self.canvas.rings(px, r, s.sensing_width, s.sensing, s.sensing_alpha))
+        if "robots" in self.show:
+            layers.append(self._robots(px, np.flatnonzero(alive), dist[alive]))
+        return _Moving(alive, dist, tuple(layers))
+
+    def _robots(self, px: np.ndarray, ids: np.ndarray, dist: np.ndarray) -> Layer:
         s = self.style
         r_px = np.maximum(self.radii[ids] * self.view.scale, s.min_robot_radius)
         fill = self._robot_colours(ids, dist)
         outlined = float(np.median(r_px)) >= 2.5 if r_px.size else False
-        self.canvas.discs(
+        return self.canvas.discs(
             px,
             r_px,
             fill,
@@ -204,12 +223,12 @@ class FrameRenderer:
             outline_width=s.outline_width if outlined else 0.0,
         )
 
-    def _draw_edges(self, pos: np.ndarray, alive: np.ndarray) -> None:
+    def _edges(self, pos: np.ndarray, alive: np.ndarray) -> Layer:
         s = self.style
         if len(self.edges):
             e = self.edges[alive[self.edges[:, 0]] & alive[self.edges[:, 1]]]
             if not len(e):
-                return
+                return Layer.empty()
             a, b = pos[e[:, 0]], pos[e[:, 1]]
             colour = np.broadcast_to(np.asarray(s.edge, dtype=np.float32), (len(e), 3))
             if self.epsilon is not None:
@@ -223,15 +242,15 @@ class FrameRenderer:
 
             ids = np.flatnonzero(alive)
             if ids.size < 2:
-                return
+                return Layer.empty()
             pairs = cKDTree(pos[ids]).query_pairs(self.delta, output_type="ndarray")
             if not len(pairs):
-                return
+                return Layer.empty()
             a, b = pos[ids[pairs[:, 0]]], pos[ids[pairs[:, 1]]]
             colour = np.asarray(s.edge, dtype=np.float32)
         else:
-            return
-        self.canvas.strokes(
+            return Layer.empty()
+        return self.canvas.strokes(
             self.view.to_pixel(a), self.view.to_pixel(b), s.edge_width, colour, s.edge_alpha
         )
 
@@ -280,4 +299,4 @@ class FrameRenderer:
             xs = [o + pad + (key_line.index(word) - 1.0) * cw for word in ("on", "off")]
             centres = np.array([[xs[0], cy], [xs[1], cy]])
             cols = np.array([s.on_boundary, s.off_boundary], dtype=np.float32)
-            self.canvas.discs(centres, np.full(2, 0.3 * glyphs.cell_h), cols)
+            self.canvas.draw(self.canvas.discs(centres, np.full(2, 0.3 * glyphs.cell_h), cols))

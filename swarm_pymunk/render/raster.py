@@ -1,24 +1,24 @@
-"""Vectorised anti-aliased rasterising into a numpy RGB frame.
+"""Vectorised anti-aliased rasterising into a numpy RGBX frame.
 
-Every primitive (disc, ring, line segment) becomes a set of *elements*: one (pixel, alpha)
-pair per pixel near it, computed for all primitives of a layer at once from an exact
-distance field (coverage = clip(half_width + 0.5 - distance, 0, 1)). Within a layer each
-pixel keeps its most opaque element (`np.maximum.at` on a packed alpha/element key), which
-is then composited "over" the frame. Max rather than sum is what makes overlapping pieces
-of one polyline, or touching discs, draw without dark seams. Coordinates are continuous
-pixel coordinates (u right, v down; pixel (i, j) covers [j, j+1) × [i, i+1)).
+Discs and rings become *elements*: one (pixel, coverage) pair per pixel near them,
+computed for all primitives of a call at once from an exact distance field (coverage =
+clip(half_width + 0.5 − distance, 0, 1)); each pixel keeps its most opaque element
+(`np.maximum.at` on a packed alpha/element key), so touching discs draw without dark seams.
+Lines are splatted: samples every pixel along them spread by a tent kernel and summed.
+Each primitive call returns a `Layer` (distinct pixels, colours, opacities) that
+`Canvas.draw` blends "over" the frame; a layer can be kept and drawn again. Coordinates
+are continuous pixel coordinates (u right, v down; pixel (i, j) covers [j, j+1) × [i, i+1)).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
 _ALPHA_LEVELS = 255  # alpha is quantised to 8 bits for the max-key, like the output
-_MAX_PIECE = 4.0  # px: longer segments are split so that every piece fits a small window
-_SHORT_PIECE = 1.0  # px: pieces up to this long use a smaller window
 
 
 @lru_cache(maxsize=64)
@@ -49,7 +49,7 @@ def pack_rgb(colour: np.ndarray) -> np.ndarray:
 
 
 def blend_packed(dst: np.ndarray, src: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    """dst + (src − dst) · alpha per channel on RGBX uint32 pixels (alpha in 0..1).
+    """Blend: dst + (src − dst) · alpha per channel on RGBX uint32 pixels (alpha in 0..1).
 
     Two channels per multiply (SIMD within a register): R and B, then G and X, sit 16 bits
     apart, so 8-bit × 9-bit products never carry into each other. Alpha is quantised to
@@ -63,6 +63,26 @@ def blend_packed(dst: np.ndarray, src: np.ndarray, alpha: np.ndarray) -> np.ndar
     rb = (((dst & lo) * b + (src & lo) * a + np.uint32(0x00800080)) >> 8) & lo
     ga = ((((dst >> 8) & lo) * b + ((src >> 8) & lo) * a + np.uint32(0x00800080)) >> 8) & lo
     return rb | (ga << 8)
+
+
+@dataclass(frozen=True, slots=True)
+class Layer:
+    """Rasterised primitives ready to blend: distinct flat pixels, colours and opacities.
+
+    Attributes:
+        pixels: (M,) int64 flat pixel indices (row · width + column), distinct.
+        colour: (M,) or () uint32 RGBX colours (`pack_rgb`).
+        alpha: (M,) float32 opacities in (0, 1].
+    """
+
+    pixels: np.ndarray
+    colour: np.ndarray
+    alpha: np.ndarray
+
+    @classmethod
+    def empty(cls) -> Layer:
+        """A layer that draws nothing."""
+        return cls(np.zeros(0, np.int64), np.zeros(0, np.uint32), np.zeros(0, np.float32))
 
 
 class Canvas:
@@ -93,9 +113,15 @@ class Canvas:
         else:
             self.rgbx[..., :3] = background
 
-    def _blend(self, touched: np.ndarray, colour: np.ndarray, alpha: np.ndarray) -> None:
-        """Blend colour (M, 3) or (3,) with opacity (M, 1) or (M,) over the flat pixels `touched`."""
-        self._flat[touched] = blend_packed(self._flat[touched], pack_rgb(colour), alpha)
+    def draw(self, layer: Layer) -> None:
+        """Blend `layer` over the frame."""
+        if layer.pixels.size:
+            p = layer.pixels
+            self._flat[p] = blend_packed(self._flat[p], layer.colour, layer.alpha)
+
+    def blend(self, pixels: np.ndarray, colour: np.ndarray, alpha: np.ndarray) -> None:
+        """Blend RGB colour (M, 3) or (3,) 0..255 with opacity (M,) over distinct `pixels`."""
+        self.draw(Layer(pixels, pack_rgb(colour), np.asarray(alpha, dtype=np.float32)))
 
     # ------------------------------------------------------------ compositing
 
@@ -104,8 +130,8 @@ class Canvas:
         pixels: np.ndarray,
         alpha: np.ndarray,
         colour_of: Callable[[np.ndarray], np.ndarray],
-    ) -> None:
-        """Composite one layer: per pixel, its most opaque element, "over" the frame.
+    ) -> Layer:
+        """Resolve elements to a layer: per pixel, its most opaque element.
 
         Args:
             pixels: (L,) int64 flat pixel indices (row * width + column), in the frame.
@@ -114,7 +140,7 @@ class Canvas:
                 in 0..255; called once, for the winners only.
         """
         if pixels.size == 0:
-            return
+            return Layer.empty()
         q = np.rint(np.clip(alpha, 0.0, 1.0) * _ALPHA_LEVELS).astype(np.int64)
         keep = q > 0
         if not keep.all():
@@ -123,7 +149,7 @@ class Canvas:
         else:
             idx = None
         if pixels.size == 0:
-            return
+            return Layer.empty()
         packed = (q << 32) | np.arange(pixels.size, dtype=np.int64)
         np.maximum.at(self._key, pixels, packed)
         # Each pixel's winner is the one element whose packed key survived: no frame scan.
@@ -131,9 +157,9 @@ class Canvas:
         self._key[pixels] = 0
         touched = pixels[won]
         win = np.flatnonzero(won)
-        a = (q[win].astype(np.float32) / _ALPHA_LEVELS)[:, None]
-        colour = np.asarray(colour_of(win if idx is None else idx[win]), dtype=np.float32)
-        self._blend(touched, colour, a)
+        a = q[win].astype(np.float32) / _ALPHA_LEVELS
+        colour = pack_rgb(colour_of(win if idx is None else idx[win]))
+        return Layer(touched, colour, a)
 
     # ------------------------------------------------------------ primitives
 
@@ -159,7 +185,7 @@ class Canvas:
         outline: np.ndarray | None = None,
         outline_width: float = 0.0,
         alpha: float = 1.0,
-    ) -> None:
+    ) -> Layer:
         """Filled anti-aliased discs, optionally with an outline drawn inside the edge.
 
         Args:
@@ -172,7 +198,7 @@ class Canvas:
         """
         centres = np.asarray(centres, dtype=np.float64)
         if len(centres) == 0:
-            return
+            return Layer.empty()
         radii = np.broadcast_to(np.asarray(radii, dtype=np.float64), (len(centres),))
         offsets = _disc_offsets(float(np.ceil(radii.max() * 2) / 2 + 1.5))
         base = np.floor(centres).astype(np.int64)
@@ -195,7 +221,7 @@ class Canvas:
             edge = np.asarray(outline, dtype=np.float32)[owner]
             return edge + (fill[owner] - edge) * inner
 
-        self.composite(pixels, cov * alpha, colour_of)
+        return self.composite(pixels, cov * alpha, colour_of)
 
     def rings(
         self,
@@ -204,7 +230,7 @@ class Canvas:
         width: float,
         colour: tuple[float, float, float],
         alpha: float = 1.0,
-    ) -> None:
+    ) -> Layer:
         """Anti-aliased circles (outlines only) of one radius around each centre.
 
         Args:
@@ -216,7 +242,7 @@ class Canvas:
         """
         centres = np.asarray(centres, dtype=np.float64)
         if len(centres) == 0 or radius <= 0:
-            return
+            return Layer.empty()
         half = 0.5 * width
         offsets = _ring_offsets(float(radius), float(np.ceil((half + 1.5) * 2) / 2))
         base = np.floor(centres).astype(np.int64)
@@ -227,7 +253,7 @@ class Canvas:
         cov = np.minimum(cov, max(width, 1e-3))  # hairlines thinner than 1 px: fainter
         pixels, cov, _ = self._flatten(u, v, cov)
         rgb = np.asarray(colour, dtype=np.float32)
-        self.composite(pixels, cov * alpha, lambda win: np.broadcast_to(rgb, (len(win), 3)))
+        return self.composite(pixels, cov * alpha, lambda win: np.broadcast_to(rgb, (len(win), 3)))
 
     def stroke_samples(
         self,
@@ -296,7 +322,7 @@ class Canvas:
         colour: np.ndarray,
         alpha: np.ndarray | float = 1.0,
         spacing: float | None = None,
-    ) -> None:
+    ) -> Layer:
         """Thin anti-aliased lines by splatting (`stroke_samples`): for graph edges.
 
         Overlaps add up (clipped at opaque), as ink would; colours mix by weight.
@@ -311,23 +337,35 @@ class Canvas:
         """
         pix, w, who = self.stroke_samples(a, b, width, alpha, spacing)
         if pix.size == 0:
-            return
-        npx = self.width * self.height
-        cover = np.bincount(pix, weights=w, minlength=npx)
-        touched = np.flatnonzero(cover > 0.5 / _ALPHA_LEVELS)
-        if touched.size == 0:
-            return
-        a_px = np.minimum(cover[touched], 1.0).astype(np.float32)[:, None]
+            return Layer.empty()
+        touched, first = self._unique_pixels(pix)
+        cover = np.zeros(touched.size)
+        slot = self._key[pix] - 1  # each element's index into `touched`
+        np.add.at(cover, slot, w)
         colour = np.asarray(colour, dtype=np.float64)
         if colour.ndim == 2:
-            col = colour[who]
-            sums = [
-                np.bincount(pix, weights=w * col[:, c], minlength=npx)[touched] for c in range(3)
-            ]
-            rgb = np.column_stack(sums) / cover[touched][:, None]
+            sums = np.zeros((touched.size, 3))
+            np.add.at(sums, slot, w[:, None] * colour[who])
+            rgb = sums / np.maximum(cover, 1e-12)[:, None]
         else:
-            rgb = colour[None, :]
-        self._blend(touched, rgb, a_px)
+            rgb = colour
+        self._key[pix] = 0
+        keep = cover > 0.5 / _ALPHA_LEVELS
+        rgb = rgb[keep] if colour.ndim == 2 else rgb
+        return Layer(touched[keep], pack_rgb(rgb), np.minimum(cover[keep], 1.0).astype(np.float32))
+
+    def _unique_pixels(self, pix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Distinct pixels of `pix` (L,) without a sort or a frame scan.
+
+        Returns the distinct pixels (M,) and, per distinct pixel, one element index; leaves
+        `_key[p]` = 1 + (index of p in the distinct pixels) for the caller to read and clear.
+        """
+        order = np.arange(1, pix.size + 1, dtype=np.int64)
+        np.maximum.at(self._key, pix, order)
+        first = np.flatnonzero(self._key[pix] == order)
+        touched = pix[first]
+        self._key[touched] = np.arange(1, touched.size + 1)
+        return touched, first
 
     def _bilinear_taps(self, p: np.ndarray, weight: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Flat pixels and weights (4P,) of bilinear splats of points p (P, 2)."""

@@ -9,10 +9,42 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from swarm_pymunk.shapes.base import Bounds, Shape
 
 _R_FLOOR = 1e-12  # below this distance from the centre a polar field's gradient is set to 0
+
+
+@njit(cache=True)
+def _star_field(q, cx, cy, r0, amp, lobes, cos_ph, sin_ph):  # noqa: ANN001, ANN202 - numba
+    """s and ∇s of the polar star, one pass per robot (compiled: the tick's hot path).
+
+    cos(kθ + θ0) and sin(kθ + θ0) come from the k-th power of the unit vector, so there is no
+    trigonometry per robot.
+    """
+    n = q.shape[0]
+    s = np.empty(n)
+    g = np.zeros((n, 2))
+    for i in range(n):
+        dx = q[i, 0] - cx
+        dy = q[i, 1] - cy
+        r = math.sqrt(dx * dx + dy * dy)
+        if r <= _R_FLOOR:
+            s[i] = -r0 * (1.0 + amp * cos_ph)
+            continue
+        zx = dx / r
+        zy = dy / r
+        wx = cos_ph
+        wy = sin_ph
+        for _ in range(lobes):
+            wx, wy = wx * zx - wy * zy, wx * zy + wy * zx
+        s[i] = r - r0 * (1.0 + amp * wx)
+        d_r = -r0 * amp * lobes * wy  # dR/dθ
+        # ∇r = d / r, ∇θ = (−dy, dx) / r²
+        g[i, 0] = zx + d_r * dy / (r * r)
+        g[i, 1] = zy - d_r * dx / (r * r)
+    return s, g
 
 
 def _to_local(q: np.ndarray, center: np.ndarray, angle: float) -> np.ndarray:
@@ -156,23 +188,11 @@ class Star(Shape):
 
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Return s (N,) and ∇s (N, 2); ∇s is 0 at the centre, where s is not differentiable."""
-        d = np.asarray(q, dtype=float) - self.center
-        r = np.hypot(d[:, 0], d[:, 1])
-        ok = r > _R_FLOOR
-        rs = np.where(ok, r, 1.0)
-        # cos(kθ + θ0) and sin(kθ + θ0) from the k-th power of the unit vector: no trig per robot
-        z = (d[:, 0] + 1j * d[:, 1]) / rs
-        w = np.full(len(z), complex(math.cos(self.phase), math.sin(self.phase)))
-        for _ in range(self.lobes):
-            w = w * z
-        cos_arg, sin_arg = w.real, w.imag
-        big_r = self.radius * (1.0 + self.amplitude * cos_arg)
-        d_r = -self.radius * self.amplitude * self.lobes * sin_arg  # dR/dθ
-        # ∇r = d / r, ∇θ = (−dy, dx) / r²
-        gx = d[:, 0] / rs + d_r * d[:, 1] / rs**2
-        gy = d[:, 1] / rs - d_r * d[:, 0] / rs**2
-        g = np.where(ok[:, None], np.column_stack([gx, gy]), 0.0)
-        return r - big_r, g
+        q = np.ascontiguousarray(q, dtype=float)
+        return _star_field(
+            q, self.center[0], self.center[1], self.radius, self.amplitude, self.lobes,
+            math.cos(self.phase), math.sin(self.phase),
+        )
 
     @property
     def bounds(self) -> Bounds:

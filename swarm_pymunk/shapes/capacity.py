@@ -196,8 +196,8 @@ def assess(
     size = max(x1 - x0, y1 - y0, 1e-9)
     step = min(delta / 8.0, length / 4000.0) if delta is not None else length / 4000.0
     dense = [_resample(c, step) for c in curves]
-    pts = np.concatenate(dense)
-    kappa = np.abs(implicit_curvature(shape, pts, h=1e-3 * size))
+    pts = np.concatenate(dense + curves)  # the curves' own vertices catch sharp tips
+    kappa = np.abs(implicit_curvature(shape, pts, h=min(1e-3 * size, 0.25 * step)))
     k = int(np.argmax(kappa))
     rho_min = 1.0 / kappa[k] if kappa[k] > 0 else math.inf
     narrow, count = _narrow_passages(dense, delta) if delta is not None else ((), 0)

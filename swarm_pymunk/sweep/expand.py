@@ -349,7 +349,7 @@ def _resolve(
         for w in got:
             caught[str(w.message)] = caught.get(str(w.message), 0) + 1
     except ScenarioError as exc:
-        message = f"{_show(swept)} is invalid: {exc}"
+        message = f"{_show(swept)} is invalid: {exc.path or '<root>'}: {exc.message}"
         if spec.invalid == "skip":
             return None
         if spec.invalid == "record":

@@ -280,7 +280,7 @@ def _error(path: str, message: str) -> PydanticCustomError:
 
 
 def _check_parameter(key: str, values: Any) -> None:
-    if isinstance(values, list):
+    if isinstance(values, list | tuple):
         if not values:
             raise _error(key, "expected a non-empty list of values")
         seen: set[str] = set()

@@ -289,6 +289,8 @@ def assert_formation(
         return [_robot_line(int(ids[m]), q[m], dist[m], nn[m], int(nn_ids[m])) for m in local]
 
     problems: list[str] = []
+    if len(ids) == 0:
+        problems.append("no robot is alive at the end")
     if boundary_error_max is not None and len(ids):
         worst = float(dist.max())
         if not worst <= boundary_error_max:

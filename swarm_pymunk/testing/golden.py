@@ -3,7 +3,7 @@
 A golden is readable YAML::
 
     # swarm_pymunk formation golden, written by the formation_regression fixture.
-    # Regenerate: pytest <this test file> --force-regen   (then review the diff)
+    # Regenerate: pytest tests/test_foo.py --force-regen   (then review the diff)
     format: 1
     scenario: fig4c-repulsion-circle
     seed: 0
@@ -141,18 +141,23 @@ def formation_record(result: Result) -> dict[str, Any]:
     }
 
 
-_HEADER = (
-    "# swarm_pymunk formation golden, written by the formation_regression fixture.\n"
-    "# Regenerate: pytest <this test file> --force-regen   (then review the diff)\n"
-)
+def dump_golden(
+    path: str | os.PathLike[str], record: Mapping[str, Any], test_file: str | None = None
+) -> Path:
+    """Write `record` as a golden YAML file (directories created); return its path.
 
-
-def dump_golden(path: str | os.PathLike[str], record: Mapping[str, Any]) -> Path:
-    """Write `record` as a golden YAML file (directories created); return its path."""
+    `test_file` (the test module, as the user would pass it to pytest) goes into the
+    header comment that says how to regenerate the file.
+    """
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
     body = {k: v for k, v in record.items() if k not in ("metrics", "positions")}
-    text = _HEADER + yaml.safe_dump(body, sort_keys=False, width=100)
+    header = (
+        "# swarm_pymunk formation golden, written by the formation_regression fixture.\n"
+        f"# Regenerate: pytest {test_file or '<test file>'} --force-regen"
+        "   (then review the diff)\n"
+    )
+    text = header + yaml.safe_dump(body, sort_keys=False, width=100)
     text += yaml.safe_dump({"metrics": dict(record["metrics"])}, sort_keys=False, width=100)
     text += yaml.safe_dump(
         {"positions": list(record["positions"])}, sort_keys=False, default_flow_style=None

@@ -188,6 +188,13 @@ class FormationRegression:
             basename = re.sub(r"\W", "_", self.request.node.name)
         return self.datadir / f"{basename}{GOLDEN_SUFFIX}"
 
+    def _test_file(self) -> str:
+        path = Path(self.request.path)
+        try:
+            return path.relative_to(self.request.config.rootpath).as_posix()
+        except ValueError:
+            return str(path)
+
     def check(
         self,
         result: Result,
@@ -212,11 +219,12 @@ class FormationRegression:
         config = self.request.config
         golden = self.golden_path(basename)
         record = formation_record(result)
+        test_file = self._test_file()
         if _option(config, "regen_all"):
-            dump_golden(golden, record)
+            dump_golden(golden, record, test_file)
             return
         if not golden.is_file():
-            dump_golden(golden, record)
+            dump_golden(golden, record, test_file)
             pytest.fail(f"File not found in data directory, created:\n- {golden}", pytrace=False)
         problems = compare_golden(
             record,
@@ -229,7 +237,7 @@ class FormationRegression:
         if not problems:
             return
         if self.force_regen or _option(config, "force_regen"):
-            dump_golden(golden, record)
+            dump_golden(golden, record, test_file)
             pytest.fail(
                 "Files differ and --force-regen set, regenerating file at:\n- "
                 f"{golden}\n" + "\n".join(problems),

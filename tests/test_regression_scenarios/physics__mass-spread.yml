@@ -1,5 +1,5 @@
 # swarm_pymunk formation golden, written by the formation_regression fixture.
-# Regenerate: pytest <this test file> --force-regen   (then review the diff)
+# Regenerate: pytest tests/test_regression_scenarios.py --force-regen   (then review the diff)
 format: 1
 scenario: mass-spread
 seed: 0
@@ -9,14 +9,14 @@ status: completed
 robots: 40
 removed: []
 metrics:
-  boundary_error_max: 0.6211489357
-  boundary_error_mean: 0.09645420774
+  boundary_error_max: 0.6218652915
+  boundary_error_mean: 0.09650341086
   contacts: 0
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
   edges_kept: null
-  energy_final: 8.244404196
+  energy_final: 8.244433189
   energy_increase_max: 6.354557135
   exploration_kicks: 0
   final_time: 60.0
@@ -24,10 +24,10 @@ metrics:
   min_separation: 0.6332499224
   n_alive: 40
   on_boundary_fraction: 0.8
-  phi_S: 1.675581513
+  phi_S: 1.677885295
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.1259633676
+  spacing_cv: 0.1258965246
 positions:
 - [-1.37162, -12.465878]
 - [-2.756893, -11.021089]
@@ -42,25 +42,25 @@ positions:
 - [8.413407, -9.644442]
 - [8.524601, -8.118635]
 - [8.797588, -6.630889]
-- [11.369026, -5.182684]
+- [11.369027, -5.182684]
 - [9.998934, -5.747009]
-- [15.207538, -3.08948]
-- [12.729755, -4.620066]
-- [14.03653, -3.958198]
-- [17.367089, -0.612831]
-- [16.077705, -0.733873]
-- [16.335032, -2.171426]
-- [15.963474, 1.263685]
-- [16.051088, 2.622385]
-- [17.212212, 0.907276]
-- [13.588847, 4.208081]
-- [14.813171, 3.393228]
-- [9.469642, 6.003636]
-- [12.241766, 4.829948]
-- [10.852833, 5.390306]
-- [8.617845, 7.263466]
+- [15.207545, -3.089483]
+- [12.729756, -4.620066]
+- [14.036531, -3.958197]
+- [17.367055, -0.612954]
+- [16.076846, -0.734306]
+- [16.335024, -2.171402]
+- [15.963547, 1.262777]
+- [16.051093, 2.622473]
+- [17.212896, 0.908227]
+- [13.588843, 4.208083]
+- [14.813152, 3.393232]
+- [9.469644, 6.003636]
+- [12.241764, 4.829949]
+- [10.852832, 5.390307]
+- [8.617846, 7.263465]
 - [8.355239, 10.379006]
-- [8.469499, 8.807293]
+- [8.469499, 8.807292]
 - [8.124196, 11.967497]
 - [7.6436, 13.536362]
 - [6.769073, 14.975434]
