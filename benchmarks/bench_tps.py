@@ -52,7 +52,10 @@ def main() -> None:
         band = cons.boundary[rng.integers(0, len(cons.boundary), 20000)]
         band = band + rng.uniform(-1, 1, band.shape) * 3 * length / 133
         err = np.max(np.abs(grid.evaluate(band)[0] - field.evaluate(band)[0])) / size
-        print(f"grid {res}: {grid.nodes} nodes, build {build:.2f} s, max |Δs| near ∂S = {err:.1e} × size")
+        print(
+            f"grid {res}: {grid.nodes} nodes, build {build:.2f} s, "
+            f"max |Δs| near ∂S = {err:.1e} × size"
+        )
     grid = GridField(field, box, size / 200)
     for n in (1000, 10000):
         q = np.column_stack([rng.uniform(box[0], box[2], n), rng.uniform(box[1], box[3], n)])
@@ -63,8 +66,10 @@ def main() -> None:
     gridded = per_robot_us(grid.evaluate, q)
     for m in (16, 32, 64, 128):
         small = fit_tps(cons.points[:: max(1, field.m // m)], cons.values[:: max(1, field.m // m)])
-        print(f"m = {small.m:4d}: exact {per_robot_us(small.evaluate, q):6.2f} µs/robot "
-              f"(grid {gridded:.2f})")
+        print(
+            f"m = {small.m:4d}: exact {per_robot_us(small.evaluate, q):6.2f} µs/robot "
+            f"(grid {gridded:.2f})"
+        )
 
 
 if __name__ == "__main__":

@@ -70,10 +70,13 @@ def test_narrow_passages_and_tight_curvature_are_found():
     assert "assumption 2" in text and "assumption 3" in text
     two = build_shape(
         SPEC.validate_python(
-            {"kind": "union", "shapes": [
-                {"kind": "circle", "center": [-3.25, 0], "radius": 3},
-                {"kind": "circle", "center": [3.25, 0], "radius": 3},
-            ]}
+            {
+                "kind": "union",
+                "shapes": [
+                    {"kind": "circle", "center": [-3.25, 0], "radius": 3},
+                    {"kind": "circle", "center": [3.25, 0], "radius": 3},
+                ],
+            }
         )
     )
     close = assess(two, delta=1.0)

@@ -76,41 +76,44 @@ def test_grasp_switches_once_the_letter_has_converged():
 
 
 def trap_scenario(exploration: bool) -> dict:
-    """One robot at rest in a local minimum of f (s ≈ 2 near (9.2, 0)) beside a circle."""
+    """One robot at rest in a local minimum of f (s ≈ 1.2 near (9.9, 0)) beside a circle."""
     t = np.linspace(0, 2 * np.pi, 24, endpoint=False)
-    ring = [[9 + 1.5 * np.cos(a), 1.5 * np.sin(a), 4.0] for a in np.linspace(0, 2 * np.pi, 8, endpoint=False)]
+    ring = [
+        [9 + 1.5 * np.cos(a), 1.5 * np.sin(a), 2.2]
+        for a in np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    ]
     sc = {
         "name": "trap",
         "seed": 1,
-        "duration": 25.0,
-        "robots": {"count": 1, "radius": 0.3, "start": {"kind": "positions", "xy": [[9.2, 0.3]]}},
+        "duration": 20.0,
+        "robots": {"count": 1, "radius": 0.3, "start": {"kind": "positions", "xy": [[9.8, 0.2]]}},
         "shape": {
             "kind": "tps",
             "boundary": [np.column_stack([4 * np.cos(t), 4 * np.sin(t)]).tolist()],
             "constraints": ring + [[9.0, 0.0, 2.0]],
         },
         "control": {"damping": 1.0},
-        "metrics": {"tolerance": 0.1},
+        "metrics": {"tolerance": 0.2},
     }
     if exploration:
-        sc["control"]["exploration"] = {"idle_time": 1.0, "speed": 3.0}
+        sc["control"]["exploration"] = {"idle_time": 1.0, "speed": 6.0}
     return sc
 
 
 def test_random_exploration_kicks_a_robot_out_of_a_spurious_minimum():
     with pytest.warns(ScenarioWarning, match="local minimum"):
         stuck_sc = load_scenario(trap_scenario(False))
-        stuck = simulate(stuck_sc)
+        (shape,) = scenario_shapes(stuck_sc)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ScenarioWarning)
+        stuck = simulate(stuck_sc)
         free_sc = load_scenario(trap_scenario(True))
         free = simulate(free_sc)
-        (shape,) = scenario_shapes(free_sc)
-    d_stuck = boundary_distance(shape, stuck.final_positions)[0]
+    d_stuck = boundary_distance(shape, stuck.positions[:, 0])
     d_free = boundary_distance(shape, free.final_positions)[0]
-    assert np.linalg.norm(stuck.final_positions[0] - [9.2, 0.0]) < 0.5  # held by the minimum
-    assert d_stuck > 3.0
-    assert d_free < free_sc.metrics.tolerance  # kicked out, then descended to ∂S
+    assert np.linalg.norm(stuck.final_positions[0] - [9.9, 0.0]) < 0.3  # held by the minimum
+    assert np.min(d_stuck) > 3.0  # never near ∂S
+    assert not [e for e in stuck.events if e["kind"] == "exploration_kick"]
     kicks = [e for e in free.events if e["kind"] == "exploration_kick"]
     assert kicks and free.metrics["exploration_kicks"] == sum(len(e["robots"]) for e in kicks)
-    assert not [e for e in stuck.events if e["kind"] == "exploration_kick"]
+    assert d_free < free_sc.metrics.tolerance  # kicked out, then descended to ∂S

@@ -28,7 +28,10 @@ def build(block: dict):
 
 
 def scenario_with(shape: dict) -> dict:
-    return {"robots": {"count": 2, "start": {"kind": "positions", "xy": [[0, 0], [1, 1]]}}, "shape": shape}
+    return {
+        "robots": {"count": 2, "start": {"kind": "positions", "xy": [[0, 0], [1, 1]]}},
+        "shape": shape,
+    }
 
 
 def circle_points(center, radius, n):
@@ -65,13 +68,19 @@ def test_letter_p_has_a_hole_with_its_own_boundary():
 
 
 def test_fonts_generic_and_unknown():
-    serif = build({"kind": "text", "text": "O", "height": 4.0, "font": "DejaVu Serif", "frame": 0.0})
+    serif = build(
+        {"kind": "text", "text": "O", "height": 4.0, "font": "DejaVu Serif", "frame": 0.0}
+    )
     assert len(serif.boundary(200)) == 2
-    scenario = load_scenario(scenario_with({"kind": "text", "text": "A", "height": 5, "font": "Nope Sans"}))
+    scenario = load_scenario(
+        scenario_with({"kind": "text", "text": "A", "height": 5, "font": "Nope Sans"})
+    )
     with pytest.raises(ScenarioError, match=r"^shape\.font: font 'Nope Sans' not found") as err:
         scenario_shapes(scenario)
     assert err.value.path == "shape.font"
-    missing = load_scenario(scenario_with({"kind": "text", "text": "A", "height": 5, "font": "/no/f.ttf"}))
+    missing = load_scenario(
+        scenario_with({"kind": "text", "text": "A", "height": 5, "font": "/no/f.ttf"})
+    )
     with pytest.raises(ScenarioError, match=r"^shape\.font: font file"):
         scenario_shapes(missing)
 
@@ -133,13 +142,22 @@ def test_bad_images_name_the_key(tmp_path):
 
 def test_singular_point_sets_name_the_key():
     tri = [[0, 0], [4, 0], [0, 4]]
-    dup = load_scenario(scenario_with({"kind": "tps", "boundary": [tri], "constraints": [[4, 0, -1]]}))
-    with pytest.raises(ScenarioError, match=r"^shape\.constraints\.0: coincides with boundary\.0\.1"):
+    dup = load_scenario(
+        scenario_with({"kind": "tps", "boundary": [tri], "constraints": [[4, 0, -1]]})
+    )
+    with pytest.raises(
+        ScenarioError, match=r"^shape\.constraints\.0: coincides with boundary\.0\.1"
+    ):
         scenario_shapes(dup)
     line = load_scenario(
         scenario_with(
-            {"kind": "tps", "boundary": [[[0, 0], [1, 0], [2, 0]]], "offset": 0.0,
-             "constraints": [[3, 0, -1]], "frame": 0.0}
+            {
+                "kind": "tps",
+                "boundary": [[[0, 0], [1, 0], [2, 0]]],
+                "offset": 0.0,
+                "constraints": [[3, 0, -1]],
+                "frame": 0.0,
+            }
         )
     )
     with pytest.raises(ScenarioError, match=r"^shape\.boundary: all constraint points lie on one"):
@@ -157,7 +175,9 @@ def test_inside_and_outside_points_must_be_on_their_side():
     ok = build({"kind": "tps", "boundary": [square], "inside": [[2, 2]], "outside": [[6, 2]]})
     assert ok.value(np.array([[2.0, 2.0]]))[0] == pytest.approx(-2.0, abs=1e-9)  # −distance
     assert ok.value(np.array([[6.0, 2.0]]))[0] == pytest.approx(2.0, abs=1e-9)
-    bad = load_scenario(scenario_with({"kind": "tps", "boundary": [square], "inside": [[2, 2], [5, 5]]}))
+    bad = load_scenario(
+        scenario_with({"kind": "tps", "boundary": [square], "inside": [[2, 2], [5, 5]]})
+    )
     with pytest.raises(ScenarioError, match=r"^shape\.inside\.1: point \(5, 5\) is outside"):
         scenario_shapes(bad)
 
@@ -172,17 +192,22 @@ def test_polygon_smoothed_through_a_tps():
     assert shape.value(np.array([[0.0, 0.0]]))[0] < -1.0  # inside (a TPS, not a distance, there)
     g = np.linalg.norm(shape.gradient(shape.boundary_points), axis=1)
     assert 0.9 < np.median(g) < 1.15
-    bowtie = load_scenario(scenario_with({"kind": "polygon", "points": [[0, 0], [2, 2], [2, 0], [0, 2]]}))
+    bowtie = load_scenario(
+        scenario_with({"kind": "polygon", "points": [[0, 0], [2, 2], [2, 0], [0, 2]]})
+    )
     with pytest.raises(ScenarioError, match=r"^shape\.points: edges 0 and 2 cross"):
         scenario_shapes(bowtie)
 
 
 def test_union_is_the_min_of_disjoint_parts():
     union = build(
-        {"kind": "union", "shapes": [
-            {"kind": "circle", "center": [-6, 0], "radius": 3},
-            {"kind": "polygon", "points": [[3, -2], [9, -2], [9, 2], [3, 2]]},
-        ]}
+        {
+            "kind": "union",
+            "shapes": [
+                {"kind": "circle", "center": [-6, 0], "radius": 3},
+                {"kind": "polygon", "points": [[3, -2], [9, -2], [9, 2], [3, 2]]},
+            ],
+        }
     )
     q = np.array([[-6.0, 0.0], [6.0, 0.0], [0.0, 0.0], [-6.0, 3.0]])
     s_circle = np.hypot(q[:, 0] + 6, q[:, 1]) - 3
@@ -190,23 +215,38 @@ def test_union_is_the_min_of_disjoint_parts():
     np.testing.assert_allclose(union.value(q), np.minimum(s_circle, s_box))
     assert len(union.boundary(300)) == 2
     overlap = load_scenario(
-        scenario_with({"kind": "union", "shapes": [
-            {"kind": "circle", "center": [0, 0], "radius": 3},
-            {"kind": "circle", "center": [4, 0], "radius": 3},
-        ]})
+        scenario_with(
+            {
+                "kind": "union",
+                "shapes": [
+                    {"kind": "circle", "center": [0, 0], "radius": 3},
+                    {"kind": "circle", "center": [4, 0], "radius": 3},
+                ],
+            }
+        )
     )
     with pytest.raises(ScenarioError, match=r"^shape\.shapes\.0: overlaps shapes\.1"):
         scenario_shapes(overlap)
 
 
 def trap_block():
-    """A circle of radius 4 plus given values that put a local minimum of s (s ≈ 2) near (9, 0)."""
-    ring = [[9 + 1.5 * np.cos(a), 1.5 * np.sin(a), 4.0] for a in np.linspace(0, 2 * np.pi, 8, endpoint=False)]
-    return {"kind": "tps", "boundary": [circle_points((0, 0), 4, 24)], "constraints": ring + [[9, 0, 2.0]]}
+    """A circle of radius 4 plus given values making a local minimum of s (≈ 1.2) near (9.9, 0)."""
+    ring = [
+        [9 + 1.5 * np.cos(a), 1.5 * np.sin(a), 2.2]
+        for a in np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    ]
+    return {
+        "kind": "tps",
+        "boundary": [circle_points((0, 0), 4, 24)],
+        "constraints": ring + [[9, 0, 2.0]],
+    }
 
 
 def test_local_minimum_off_the_boundary_is_warned():
-    with pytest.warns(ScenarioWarning, match=r"^shape: f = s² has 1 local minimum\(s\) off the boundary, e\.g\. \(9\.\d"):
+    with pytest.warns(
+        ScenarioWarning,
+        match=r"^shape: f = s² has 1 local minimum\(s\) off the boundary, e\.g\. \(9\.\d",
+    ):
         shape = build(trap_block())
     from scipy.optimize import minimize
 
@@ -215,12 +255,16 @@ def test_local_minimum_off_the_boundary_is_warned():
         return s[0] ** 2, 2 * s[0] * g[0]
 
     found = minimize(f, [9.0, 0.5], jac=True, method="BFGS")
-    assert np.linalg.norm(found.x - [9.2, 0.0]) < 0.5  # descent on f stops here ...
-    assert shape.value(found.x[None])[0] > 1.5  # ... off the boundary (s ≈ 2)
+    assert np.linalg.norm(found.x - [9.9, 0.0]) < 0.3  # descent on f stops here ...
+    assert shape.value(found.x[None])[0] > 1.0  # ... off the boundary (s ≈ 1.2)
 
 
 def test_spurious_zero_set_component_is_warned():
-    block = {"kind": "tps", "boundary": [circle_points((0, 0), 4, 24)], "constraints": [[12.0, 0, -0.5]]}
+    block = {
+        "kind": "tps",
+        "boundary": [circle_points((0, 0), 4, 24)],
+        "constraints": [[12.0, 0, -0.5]],
+    }
     with pytest.warns(ScenarioWarning, match=r"a component no constraint point made near \(12"):
         shape = build(block)
     assert shape.evaluate_exact(np.array([[12.0, 0.0]]))[0][0] == pytest.approx(-0.5, abs=1e-9)
@@ -229,16 +273,23 @@ def test_spurious_zero_set_component_is_warned():
 def test_clean_shapes_build_without_warnings():
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        shapes = [build(LETTER_P), build(LUIZ), build({"kind": "polygon", "points": [[0, 0], [5, 0], [0, 5]]})]
+        shapes = [
+            build(LETTER_P),
+            build(LUIZ),
+            build({"kind": "polygon", "points": [[0, 0], [5, 0], [0, 5]]}),
+        ]
     assert not [w for w in caught if issubclass(w.category, ScenarioWarning)]
     assert all(zero_set_problems(s) == [] for s in shapes)
 
 
 def test_builds_are_cached_and_rewarn():
     assert build(LETTER_P) is build(LETTER_P)
-    with pytest.warns(ScenarioWarning, match="local minimum"):
+    with pytest.warns(ScenarioWarning, match="local minimum") as first:
+        once = build(trap_block())
+    with pytest.warns(ScenarioWarning, match="local minimum") as second:
         again = build(trap_block())
-    assert again is build_shape(SPEC.validate_python(trap_block()))
+    assert again is once
+    assert [str(w.message) for w in first] == [str(w.message) for w in second]
 
 
 def test_every_scenario_shape_builds(root=ROOT):

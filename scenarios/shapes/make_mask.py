@@ -16,6 +16,7 @@ SUPER = 4
 
 
 def main() -> None:
+    """Draw the mask and write it beside this script."""
     n = SIZE * SUPER
     t = (np.arange(n) + 0.5) / n
     x, y = np.meshgrid(2.8 * t - 1.4, 1.35 - 2.8 * t)  # row 0 at the top

@@ -7,8 +7,9 @@ For any Shape, from its sampled zero set (`shape.boundary()`, closed polylines):
   tangent (consecutive centres 2d apart in straight-line, chord, distance, the next
   centre being the first point along the curve at that distance); stop when the next
   circle would intersect the first (its centre closer than 2d to the first centre, on
-  the closing stretch: the last πd of arclength) or the walk passes the start. The count, summed over components, is N_max for d = δ (collision
-  avoidance) and N_min for d = ε (proximity range). On a circle of radius R this is
+  the closing stretch: the last πd of arclength) or the walk passes the start. The
+  count, summed over components, is N_max for d = δ (collision avoidance) and N_min for
+  d = ε (proximity range). On a circle of radius R this is
   exactly N = ⌊π / asin(d / R)⌋ (centres at angles 2 asin(d/R) apart; a tangent last
   circle counts).
 * ρ_min — the smallest radius of curvature of ∂S, from the curvature of the implicit
@@ -113,7 +114,11 @@ class CapacityReport:
             enough = self.n_robots is None or self.n_robots >= self.n_min
             out.append(
                 f"N_min = {self.n_min} (tangent circles of radius ε = {self.epsilon:g} m)"
-                + (f"; N = {self.n_robots}: {'ok' if enough else 'too few'}" if self.n_robots else "")
+                + (
+                    f"; N = {self.n_robots}: {'ok' if enough else 'too few'}"
+                    if self.n_robots
+                    else ""
+                )
             )
         x, y = self.rho_min_at
         line = f"smallest radius of curvature ρ_min = {self.rho_min:.3g} m at ({x:.3g}, {y:.3g})"
@@ -351,7 +356,9 @@ def _narrow_passages(
         if all(np.linalg.norm(mid - m) > 2 * delta for m in mids):
             a, b = pts[i[k]], pts[j[k]]
             kept.append(
-                NarrowPassage((float(a[0]), float(a[1])), (float(b[0]), float(b[1])), float(dist[k]))
+                NarrowPassage(
+                    (float(a[0]), float(a[1])), (float(b[0]), float(b[1])), float(dist[k])
+                )
             )
             mids.append(mid)
             if len(kept) >= keep:

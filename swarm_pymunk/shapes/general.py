@@ -496,7 +496,6 @@ def _contour(
     return lines, (gx, gy, s), cell
 
 
-
 def zero_set_problems(shape: FittedShape, resolution: int = 240) -> list[str]:
     """Spurious zero-set components and traps of f = s² near a fitted shape.
 

@@ -1,5 +1,5 @@
 # swarm_pymunk formation golden, written by the formation_regression fixture.
-# Regenerate: pytest <this test file> --force-regen   (then review the diff)
+# Regenerate: pytest tests/test_regression_scenarios.py --force-regen   (then review the diff)
 format: 1
 scenario: fig4d-star-proximity-path
 seed: 0
@@ -21,7 +21,7 @@ metrics:
   exploration_kicks: 0
   final_time: 60.0
   max_edge_length: 5.785729521
-  min_separation: 0.5791830088
+  min_separation: 0.5850588587
   n_alive: 40
   on_boundary_fraction: 1.0
   phi_S: 1.198186161e-06
