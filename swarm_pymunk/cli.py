@@ -24,6 +24,17 @@ EXAMPLES = {
   swarm-pymunk check my.yaml --set robots.count=120""",
     "schema": """examples:
   swarm-pymunk schema > scenario.schema.json""",
+    "render": """examples:
+  swarm-pymunk render renders/fig4e-star-both
+  swarm-pymunk render renders/fig4e-star-both --gif --fps 15 --size 640x480 --trails 5""",
+    "shape": """examples:
+  swarm-pymunk shape scenarios/paper/fig3-letter-P.yaml
+  swarm-pymunk shape scenarios/paper/fig7-GRASP.yaml --out renders/grasp-shapes.png""",
+    "sweep": """examples:
+  swarm-pymunk sweep scenarios/sweeps/mass-friction.yaml
+  swarm-pymunk sweep scenarios/sweeps/noise-range.yaml --workers 2 --out renders/noise
+  swarm-pymunk sweep scenarios/sweeps/damping-gain.yaml --scheduler local
+  swarm-pymunk sweep scenarios/sweeps/dt-period.yaml --scheduler tcp://10.0.0.5:8786""",
     "bench": """examples:
   swarm-pymunk bench
   swarm-pymunk bench --sizes 1000 --json renders/bench.json
@@ -68,8 +79,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(run)
     run.add_argument(
         "--video", choices=["mp4", "gif", "none"], default=None,
-        help="video to write into the result directory (default: mp4 when the renderer is "
-        "available)",
+        help="video to write into the result directory (default: mp4)",
     )
     run.add_argument("--quiet", action="store_true", help="no progress bar or summary")
 
@@ -78,6 +88,27 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(check)
 
     add("schema", "print the JSON Schema of scenario files")
+
+    render = add("render", "re-render a result directory's video and figures without simulating")
+    render.add_argument("result_dir", help="a directory written by 'swarm-pymunk run'")
+    render.add_argument("--gif", action="store_true", help="write video.gif instead of video.mp4")
+    render.add_argument("--fps", type=float, help="video frames per second (default: render.fps)")
+    render.add_argument("--size", help="frame size WxH in pixels (default: render.size)")
+    render.add_argument("--trails", type=float, help="trail length in seconds (default: render.trails)")
+    render.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    shape = add("shape", "plot the shape function(s) of a scenario: heat map, zero set, constraint points")
+    shape.add_argument("scenario", help="scenario YAML file")
+    shape.add_argument("--out", help="PNG file (default: renders/<name>/shape.png)")
+
+    sweep = add("sweep", "run a parameter sweep: grid or sample x seeds, durable and resumable")
+    sweep.add_argument("sweep", help="sweep YAML file")
+    sweep.add_argument("--workers", type=int, help="parallel runs (default: CPU count)")
+    sweep.add_argument(
+        "--scheduler", help="'local' (a Dask LocalCluster) or a Dask scheduler address tcp://host:port"
+    )
+    sweep.add_argument("--out", help="store directory (default: renders/sweeps/<sweep name>/)")
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar")
 
     bench = add("bench", "time the tick against bare pymunk for 100 to 10,000 robots")
     bench.add_argument("--sizes", default="100,1000,10000", help="comma-separated robot counts")
@@ -115,6 +146,23 @@ def _dispatch(args: argparse.Namespace) -> int:
         return _run(args)
     if args.command == "bench":
         return _bench(args)
+    if args.command == "render":
+        from swarm_pymunk.render import render_command
+
+        return render_command(
+            args.result_dir, gif=args.gif, fps=args.fps, size=args.size, trails=args.trails,
+            quiet=args.quiet,
+        )
+    if args.command == "shape":
+        from swarm_pymunk.shapeplot import shape_command
+
+        return shape_command(args.scenario, args.out)
+    if args.command == "sweep":
+        from swarm_pymunk.sweep import sweep_command
+
+        return sweep_command(
+            args.sweep, out=args.out, workers=args.workers, scheduler=args.scheduler, quiet=args.quiet
+        )
     raise AssertionError(args.command)  # argparse admits only the commands above
 
 
@@ -174,8 +222,7 @@ def _run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("renders") / scenario.name
     result = simulate(scenario, progress=not args.quiet)
     result.save(out)
-    video = args.video
-    written = _render(result, out, video, quiet=args.quiet)
+    written = _render(result, out, args.video, quiet=args.quiet)
     if not args.quiet:
         m = result.metrics
         print(f"{result.status}: {scenario.name} -> {out}/")
@@ -191,10 +238,10 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _render(result: Any, out: Path, video: str | None, *, quiet: bool) -> list[Path]:
+    from swarm_pymunk.render import RenderError, render_outputs
+
     try:
-        from swarm_pymunk.render import render_outputs
-    except ImportError:
-        if video not in (None, "none"):
-            raise ScenarioError("--video", "the renderer is not available in this installation") from None
+        return render_outputs(result, out, video=video or "mp4", progress=not quiet)
+    except RenderError as exc:
+        print(f"error: {exc}", file=sys.stderr)
         return []
-    return render_outputs(result, out, video=video or "mp4", progress=not quiet)

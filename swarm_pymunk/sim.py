@@ -460,7 +460,7 @@ def _progress_bar(scenario: Scenario, progress: bool) -> Any:
         total=round(scenario.n_steps * scenario.physics.dt, 6),
         unit="sim s",
         desc=scenario.name,
-        bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}, {postfix}]",
+        bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}{postfix}]",
     )
 
 

@@ -286,7 +286,14 @@ def test_compare_golden_metric_rules():
 
 
 def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
-    """A real (tiny) simulation through run_scenario, in a subprocess like a user's pytest."""
+    """A real (tiny) simulation through run_scenario, in a subprocess like a user's pytest.
+
+    The golden of `test_golden` is written here, in this process: the subprocess's run
+    must reproduce it (same scenario and seed, bit for bit on one machine).
+    """
+    from swarm_pymunk import load_scenario, simulate
+    from swarm_pymunk.testing import dump_golden, formation_record
+
     scenario = {
         "name": "tiny",
         "duration": 1.0,
@@ -298,6 +305,8 @@ def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
         "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
     }
     (pytester.path / "tiny.yaml").write_text(yaml.safe_dump(scenario))
+    here = simulate(load_scenario(scenario))
+    dump_golden(pytester.path / "test_real" / "test_golden.yml", formation_record(here))
     pytester.makepyfile(
         test_real=textwrap.dedent(
             """
@@ -313,19 +322,20 @@ def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
                 formation_regression.check(run_scenario("tiny.yaml"))
                 assert swarm_scenario_runner.runs == 2  # reused from test_cached
 
+            def test_new_golden(run_scenario, formation_regression):
+                formation_regression.check(run_scenario("tiny.yaml"))
+
             def test_missing(run_scenario):
                 run_scenario("nope.yaml")
             """
         )
     )
-    args = [*plugin_args()]
-    first = pytester.runpytest_subprocess(*args)
-    first.assert_outcomes(passed=1, failed=2)
-    first.stdout.fnmatch_lines(["*File not found in data directory, created:*"])
-    first.stdout.fnmatch_lines(["*scenario 'nope.yaml' not found; tried*"])
-    golden = yaml.safe_load((pytester.path / "test_real" / "test_golden.yml").read_text())
-    assert golden["scenario"] == "tiny" and golden["robots"] == 3
-    assert golden["duration"] == 1.0 and golden["final_time"] == pytest.approx(1.0)
-    assert "boundary_error_max" in golden["metrics"]
-    second = pytester.runpytest_subprocess(*args, "-k", "not missing")
-    second.assert_outcomes(passed=2)  # deterministic: the rerun matches its golden
+    res = pytester.runpytest_subprocess(*plugin_args())
+    res.assert_outcomes(passed=2, failed=2)
+    res.stdout.fnmatch_lines(["*test_cached PASSED*", "*test_golden PASSED*"], consecutive=False)
+    res.stdout.fnmatch_lines(["*File not found in data directory, created:*"])
+    res.stdout.fnmatch_lines(["*scenario 'nope.yaml' not found; tried*"])
+    written = yaml.safe_load((pytester.path / "test_real" / "test_new_golden.yml").read_text())
+    assert written["scenario"] == "tiny" and written["robots"] == 3
+    assert written["duration"] == 1.0 and written["final_time"] == pytest.approx(1.0)
+    assert written["positions"] == formation_record(here)["positions"]

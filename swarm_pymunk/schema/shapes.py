@@ -123,8 +123,8 @@ class _Outlined(GeneralShapeBase):
     spacing: PositiveFloat | None = Field(
         None,
         description="Distance between boundary constraint points along the outline, m "
-        "(default: the smaller side of the outline's box / 40, but at least the "
-        "outline length / 800).",
+        "(default: the smaller side of the outline's box / 32, but at least the "
+        "outline length / 640).",
     )
 
 

@@ -316,7 +316,7 @@ def _build_image(spec: spec_types.ImageShape, base: Path, path: str) -> Shape:
 def _auto_spacing(contours: list[np.ndarray]) -> float:
     x0, y0, x1, y1 = outline_box(contours)
     total = sum(polyline_length(c) for c in contours)
-    return max(min(x1 - x0, y1 - y0) / 40.0, total / 800.0)
+    return max(min(x1 - x0, y1 - y0) / 32.0, total / 640.0)
 
 
 def _fit(
