@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import sys
 import tempfile
 import time
@@ -107,6 +108,9 @@ def main(argv: list[str] | None = None) -> int:
     load1 = os.getloadavg()
 
     in_worker = sum(r["task_time"] - r["wall_time"] for r in rows) / n
+    # The median leaves out each worker's first run, which also loads the compiled kernels.
+    in_worker_median = statistics.median(r["task_time"] - r["wall_time"] for r in rows)
+    sim_median = statistics.median(r["wall_time"] for r in rows)
     sim_inside = sum(r["wall_time"] for r in rows)
     per_run = max(w1 - fixed_parent - startup - bare, 0.0) / n
     fig = {
@@ -129,6 +133,8 @@ def main(argv: list[str] | None = None) -> int:
         "overhead_per_run_s": per_run,
         "overhead_per_run_frac": per_run / (bare / n),
         "in_worker_overhead_per_run_s": in_worker,
+        "in_worker_overhead_median_s": in_worker_median,
+        "in_worker_overhead_median_frac": in_worker_median / sim_median,
         "simulate_wall_in_workers_s": sim_inside,
         "loadavg_before": load0,
         "loadavg_after": load1,

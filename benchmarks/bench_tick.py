@@ -1,6 +1,6 @@
 """Tick cost against bare pymunk for 100, 1,000 and 10,000 robots (issue 8).
 
-    python benchmarks/bench_tick.py [--memory]      # same as: swarm-pymunk bench --json ...
+python benchmarks/bench_tick.py [--memory]      # same as: swarm-pymunk bench --json ...
 """
 
 import sys

@@ -1,8 +1,8 @@
-"""swarm_pymunk: the decentralized shape controllers of Hsieh, Kumar & Chaimowicz (2008) on pymunk robots.
+"""swarm_pymunk: Hsieh, Kumar & Chaimowicz (2008) shape controllers on pymunk robots.
 
-    from swarm_pymunk import load_scenario, simulate
-    result = simulate(load_scenario("scenarios/paper/fig4e-star-both.yaml"))
-    result.save("renders/fig4e")
+from swarm_pymunk import load_scenario, simulate
+result = simulate(load_scenario("scenarios/paper/fig4e-star-both.yaml"))
+result.save("renders/fig4e")
 """
 
 from typing import TYPE_CHECKING, Any

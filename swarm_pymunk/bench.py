@@ -27,30 +27,46 @@ from swarm_pymunk.scenario import load_scenario
 from swarm_pymunk.schema.scenario import Scenario
 
 
-def bench_scenario(n: int, *, period_steps: int = 1, steps: int = 200, backend: str = "numba") -> Scenario:
+def bench_scenario(
+    n: int, *, period_steps: int = 1, steps: int = 200, backend: str = "numba"
+) -> Scenario:
     """fig4e's law on N robots near a star of mean radius 14·N/40 m (constant spacing)."""
     r0 = 14.0 * n / 40.0
     rng = np.random.default_rng(n)
     theta = np.sort(rng.uniform(0, 2 * np.pi, n)) if n > 1 else np.zeros(1)
-    theta = np.linspace(0, 2 * np.pi, n, endpoint=False) + rng.uniform(-0.2, 0.2, n) * (2 * np.pi / n)
+    theta = np.linspace(0, 2 * np.pi, n, endpoint=False) + rng.uniform(-0.2, 0.2, n) * (
+        2 * np.pi / n
+    )
     rad = r0 * (1 + 0.2 * np.cos(5 * theta)) + rng.uniform(-0.3, 0.3, n)
     xy = np.column_stack([rad * np.cos(theta), rad * np.sin(theta)])
     dt = 0.01
-    return load_scenario({
-        "name": f"bench-{n}",
-        "duration": steps * dt,
-        "physics": {"dt": dt},
-        "robots": {"count": n, "radius": 0.3, "start": {"kind": "positions", "xy": xy.tolist()}},
-        "shape": {"kind": "star", "radius": r0, "amplitude": 0.2, "lobes": 5},
-        "control": {
-            "period": period_steps * dt,
-            "backend": backend,
-            "interactions": [
-                {"kind": "repulsion", "range": 2.0, "exponent": 4},
-                {"kind": "proximity", "range": 10.0, "band": 5.0, "exponent": 4, "graph": "path"},
-            ],
-        },
-    })
+    return load_scenario(
+        {
+            "name": f"bench-{n}",
+            "duration": steps * dt,
+            "physics": {"dt": dt},
+            "robots": {
+                "count": n,
+                "radius": 0.3,
+                "start": {"kind": "positions", "xy": xy.tolist()},
+            },
+            "shape": {"kind": "star", "radius": r0, "amplitude": 0.2, "lobes": 5},
+            "control": {
+                "period": period_steps * dt,
+                "backend": backend,
+                "interactions": [
+                    {"kind": "repulsion", "range": 2.0, "exponent": 4},
+                    {
+                        "kind": "proximity",
+                        "range": 10.0,
+                        "band": 5.0,
+                        "exponent": 4,
+                        "graph": "path",
+                    },
+                ],
+            },
+        }
+    )
 
 
 def _loop(scenario: Scenario):  # noqa: ANN202
@@ -147,7 +163,9 @@ def stage_breakdown(scenario: Scenario) -> dict[str, float]:
     return {k: 1e3 * v / steps for k, v in stages.items()}
 
 
-def run_bench(sizes: tuple[int, ...] = (100, 1000, 10000), *, quiet: bool = False) -> dict[str, Any]:
+def run_bench(
+    sizes: tuple[int, ...] = (100, 1000, 10000), *, quiet: bool = False
+) -> dict[str, Any]:
     """Measure (a), (b), (c) and the stage breakdown for each N; print a table."""
     rows = []
     for n in sizes:
@@ -180,12 +198,19 @@ def run_bench(sizes: tuple[int, ...] = (100, 1000, 10000), *, quiet: bool = Fals
                 f"(c/a {row['ratio_c_a']:.2f})  {row['robot_steps_per_s']:.3g} robot-steps/s  "
                 f"RTF {row['realtime_factor']:.1f}x  peak {mem:.1f} MB"
             )
-            print("          stages (ms/step): " + ", ".join(f"{k} {v:.3f}" for k, v in breakdown.items()))
+            print(
+                "          stages (ms/step): "
+                + ", ".join(f"{k} {v:.3f}" for k, v in breakdown.items())
+            )
     import pymunk
 
     return {
-        "machine": {"python": platform.python_version(), "platform": platform.platform(),
-                    "processor": platform.processor() or platform.machine(), "pymunk": pymunk.version},
+        "machine": {
+            "python": platform.python_version(),
+            "platform": platform.platform(),
+            "processor": platform.processor() or platform.machine(),
+            "pymunk": pymunk.version,
+        },
         "rows": rows,
     }
 
@@ -201,6 +226,16 @@ def memory_run(n: int = 1000, duration: float = 600.0) -> dict[str, float]:
     result = simulate(load_scenario(bench_scenario(n), {"duration": duration}))
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    arrays = sum(a.nbytes for a in (result.positions, result.velocities, result.forces, result.alive)) / 2**20
-    return {"n": n, "duration": duration, "peak_rss_mb": after, "rss_before_mb": before,
-            "recorded_arrays_mb": arrays, "wall_s": wall, "frames": len(result.times)}
+    arrays = (
+        sum(a.nbytes for a in (result.positions, result.velocities, result.forces, result.alive))
+        / 2**20
+    )
+    return {
+        "n": n,
+        "duration": duration,
+        "peak_rss_mb": after,
+        "rss_before_mb": before,
+        "recorded_arrays_mb": arrays,
+        "wall_s": wall,
+        "frames": len(result.times),
+    }

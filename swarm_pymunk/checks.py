@@ -16,15 +16,20 @@ def assumption_report(scenario: Scenario) -> tuple[list[str], list[str]]:
         f"dropout {scenario.sensing.dropout}",
     ]
     problems: list[str] = []
-    delta = next((ix.range for ix in scenario.control.interactions if isinstance(ix, Repulsion)), None)
-    eps = next((ix.range for ix in scenario.control.interactions if isinstance(ix, Proximity)), None)
+    delta = next(
+        (ix.range for ix in scenario.control.interactions if isinstance(ix, Repulsion)), None
+    )
+    eps = next(
+        (ix.range for ix in scenario.control.interactions if isinstance(ix, Proximity)), None
+    )
     for ix in scenario.control.interactions:
         if isinstance(ix, Repulsion):
             lines.append(f"repulsion: δ = {ix.range} m, k1 = {ix.exponent}, cutoff {ix.cutoff}")
         else:
             graph = ix.graph if isinstance(ix.graph, str) else f"{len(ix.graph.edges)} edges"
             lines.append(
-                f"proximity: ε = {ix.range} m, ε' = {ix.band_width} m, k2 = {ix.exponent}, graph {graph}"
+                f"proximity: ε = {ix.range} m, ε' = {ix.band_width} m, k2 = {ix.exponent}, "
+                f"graph {graph}"
             )
     if scenario.sensing_range < max((ix.range for ix in scenario.control.interactions), default=0):
         problems.append(

@@ -69,7 +69,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     def add(name: str, help_: str) -> argparse.ArgumentParser:
         return sub.add_parser(
-            name, help=help_, description=help_, epilog=EXAMPLES.get(name),
+            name,
+            help=help_,
+            description=help_,
+            epilog=EXAMPLES.get(name),
             formatter_class=argparse.RawDescriptionHelpFormatter,
         )
 
@@ -78,7 +81,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", help="result directory (default: renders/<scenario name>/)")
     _add_set(run)
     run.add_argument(
-        "--video", choices=["mp4", "gif", "none"], default=None,
+        "--video",
+        choices=["mp4", "gif", "none"],
+        default=None,
         help="video to write into the result directory (default: mp4)",
     )
     run.add_argument("--quiet", action="store_true", help="no progress bar or summary")
@@ -94,10 +99,14 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--gif", action="store_true", help="write video.gif instead of video.mp4")
     render.add_argument("--fps", type=float, help="video frames per second (default: render.fps)")
     render.add_argument("--size", help="frame size WxH in pixels (default: render.size)")
-    render.add_argument("--trails", type=float, help="trail length in seconds (default: render.trails)")
+    render.add_argument(
+        "--trails", type=float, help="trail length in seconds (default: render.trails)"
+    )
     render.add_argument("--quiet", action="store_true", help="no progress bar")
 
-    shape = add("shape", "plot the shape function(s) of a scenario: heat map, zero set, constraint points")
+    shape = add(
+        "shape", "plot the shape function(s) of a scenario: heat map, zero set, constraint points"
+    )
     shape.add_argument("scenario", help="scenario YAML file")
     shape.add_argument("--out", help="PNG file (default: renders/<name>/shape.png)")
 
@@ -105,7 +114,8 @@ def build_parser() -> argparse.ArgumentParser:
     sweep.add_argument("sweep", help="sweep YAML file")
     sweep.add_argument("--workers", type=int, help="parallel runs (default: CPU count)")
     sweep.add_argument(
-        "--scheduler", help="'local' (a Dask LocalCluster) or a Dask scheduler address tcp://host:port"
+        "--scheduler",
+        help="'local' (a Dask LocalCluster) or a Dask scheduler address tcp://host:port",
     )
     sweep.add_argument("--out", help="store directory (default: renders/sweeps/<sweep name>/)")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -114,7 +124,8 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--sizes", default="100,1000,10000", help="comma-separated robot counts")
     bench.add_argument("--json", help="also write the figures to this JSON file")
     bench.add_argument(
-        "--memory", action="store_true",
+        "--memory",
+        action="store_true",
         help="also measure peak resident memory of a 1,000-robot, 600 s run (takes minutes)",
     )
     return parser
@@ -150,7 +161,11 @@ def _dispatch(args: argparse.Namespace) -> int:
         from swarm_pymunk.render import render_command
 
         return render_command(
-            args.result_dir, gif=args.gif, fps=args.fps, size=args.size, trails=args.trails,
+            args.result_dir,
+            gif=args.gif,
+            fps=args.fps,
+            size=args.size,
+            trails=args.trails,
             quiet=args.quiet,
         )
     if args.command == "shape":
@@ -161,7 +176,11 @@ def _dispatch(args: argparse.Namespace) -> int:
         from swarm_pymunk.sweep import sweep_command
 
         return sweep_command(
-            args.sweep, out=args.out, workers=args.workers, scheduler=args.scheduler, quiet=args.quiet
+            args.sweep,
+            out=args.out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            quiet=args.quiet,
         )
     raise AssertionError(args.command)  # argparse admits only the commands above
 
@@ -172,7 +191,9 @@ def _bench(args: argparse.Namespace) -> int:
     try:
         sizes = tuple(int(x) for x in args.sizes.split(",") if x.strip())
     except ValueError:
-        raise ScenarioError("--sizes", f"expected comma-separated integers, got {args.sizes!r}") from None
+        raise ScenarioError(
+            "--sizes", f"expected comma-separated integers, got {args.sizes!r}"
+        ) from None
     if not sizes or min(sizes) < 2:
         raise ScenarioError("--sizes", f"expected robot counts of at least 2, got {args.sizes!r}")
     report = run_bench(sizes)
@@ -226,8 +247,14 @@ def _run(args: argparse.Namespace) -> int:
     if not args.quiet:
         m = result.metrics
         print(f"{result.status}: {scenario.name} -> {out}/")
-        for key in ("boundary_error_max", "on_boundary_fraction", "min_separation", "converged_time",
-                    "contacts", "wall_time"):
+        for key in (
+            "boundary_error_max",
+            "on_boundary_fraction",
+            "min_separation",
+            "converged_time",
+            "contacts",
+            "wall_time",
+        ):
             print(f"  {key}: {m.get(key)}")
         for path in written:
             print(f"  wrote {path}")

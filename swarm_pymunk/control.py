@@ -71,7 +71,11 @@ class ProximityLaw:
     def from_spec(cls, spec: Proximity) -> ProximityLaw:
         """Build from a validated `proximity` block."""
         return cls(
-            spec.range, spec.band_width, spec.exponent, spec.gain, spec.cutoff == "smooth",
+            spec.range,
+            spec.band_width,
+            spec.exponent,
+            spec.gain,
+            spec.cutoff == "smooth",
             spec.gap_floor,
         )
 
@@ -138,7 +142,9 @@ class Controller:
         rep = [RepulsionLaw.from_spec(x) for x in spec.interactions if x.kind == "repulsion"]
         prox = [ProximityLaw.from_spec(x) for x in spec.interactions if x.kind == "proximity"]
         if len(rep) > 1 or len(prox) > 1:
-            raise ValueError("control.interactions: expected at most one repulsion and one proximity")
+            raise ValueError(
+                "control.interactions: expected at most one repulsion and one proximity"
+            )
         self.repulsion = rep[0] if rep else None
         self.proximity = prox[0] if prox else None
         self.n = int(n_robots)
@@ -150,7 +156,9 @@ class Controller:
         # the same graph as CSR adjacency (sorted neighbours), for the compiled kernel
         counts = np.bincount(both[:, 0], minlength=self.n) if len(both) else np.zeros(self.n, int)
         self.adj_ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
-        self.adj_idx = (self.edge_keys % self.n).astype(np.int64) if len(both) else np.zeros(0, np.int64)
+        self.adj_idx = (
+            (self.edge_keys % self.n).astype(np.int64) if len(both) else np.zeros(0, np.int64)
+        )
         self._order: np.ndarray | None = None  # last cell order (a warm start for the sort)
 
     def _shape_and_damping(self, q: np.ndarray, v: np.ndarray, shape: Shape):
@@ -158,7 +166,7 @@ class Controller:
         return s, grad_s, (-2.0 * self.shape_gain) * s[:, None] * grad_s - self.damping * v
 
     def __call__(self, q: np.ndarray, v: np.ndarray, sensed: Sensed, shape: Shape) -> ControlOutput:
-        """u for positions q (N, 2), velocities v (N, 2), sensed pairs and the current target."""
+        """U for positions q (N, 2), velocities v (N, 2), sensed pairs and the current target."""
         s, grad_s, u = self._shape_and_damping(q, v, shape)
         rep_clips = prox_clips = 0
         if len(sensed.src):
@@ -178,8 +186,14 @@ class Controller:
         return ControlOutput(u, s, grad_s, rep_clips, prox_clips, sensed.min_distance)
 
     def compiled(
-        self, q: np.ndarray, v: np.ndarray, alive: np.ndarray, sensor: Sensor, tick: int,
-        shape: Shape, want_energy: bool = False,
+        self,
+        q: np.ndarray,
+        v: np.ndarray,
+        alive: np.ndarray,
+        sensor: Sensor,
+        tick: int,
+        shape: Shape,
+        want_energy: bool = False,
     ) -> ControlOutput:
         """The same law as `__call__`, sensing included, in one compiled pass (numba)."""
         from swarm_pymunk import kernels
@@ -197,11 +211,22 @@ class Controller:
         else:
             cell, order, keys = 1.0, _NO_ORDER, _NO_KEYS
         acc, rc, pc, dmin, e_rep = kernels.pair_accelerations(
-            q, alive, order, keys, cell, sensor.range,
-            sensor.noise_std, sensor.dropout, *_hashes(sensor, tick),
-            rep is not None, *(_rep_args(rep)),
-            prox is not None and len(self.edges) > 0, *(_prox_args(prox)),
-            self.adj_ptr, self.adj_idx, want_energy,
+            q,
+            alive,
+            order,
+            keys,
+            cell,
+            sensor.range,
+            sensor.noise_std,
+            sensor.dropout,
+            *_hashes(sensor, tick),
+            rep is not None,
+            *(_rep_args(rep)),
+            prox is not None and len(self.edges) > 0,
+            *(_prox_args(prox)),
+            self.adj_ptr,
+            self.adj_idx,
+            want_energy,
         )
         u += acc
         return ControlOutput(u, s, grad_s, rc, pc, dmin, e_rep if want_energy else None)
@@ -258,7 +283,7 @@ def _prox_args(law: ProximityLaw | None) -> tuple:
 
 
 def _unit(rel: np.ndarray, r: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
-    """rel / r, with a fixed direction (±x by index order) for coincident robots."""
+    """Rel / r, with a fixed direction (±x by index order) for coincident robots."""
     out = np.empty_like(rel)
     ok = r > 0
     out[ok] = rel[ok] / r[ok, None]

@@ -1,6 +1,6 @@
 """Generate the scenario reference (docs/scenarios.md) from the schema, so it cannot drift.
 
-    python -m swarm_pymunk.docgen > docs/scenarios.md     # a test checks the file is current
+python -m swarm_pymunk.docgen > docs/scenarios.md     # a test checks the file is current
 """
 
 from __future__ import annotations
@@ -77,7 +77,10 @@ def _models(annotation: Any) -> list[type[BaseModel]]:
 
 
 def _section(
-    model: type[BaseModel], path: str, out: list[str], seen: set[tuple[str, str]],
+    model: type[BaseModel],
+    path: str,
+    out: list[str],
+    seen: set[tuple[str, str]],
     ancestors: tuple[type[BaseModel], ...] = (),
 ) -> None:
     key = (model.__module__, model.__qualname__)

@@ -57,7 +57,7 @@ def _lower_bound(a, x):  # noqa: ANN001, ANN202 - numba
 
 @njit(cache=True, inline="always")
 def _ipow(x, n):  # noqa: ANN001, ANN202 - numba
-    """x ** n for a small non-negative integer n, by multiplications."""
+    """X ** n for a small non-negative integer n, by multiplications."""
     out = 1.0
     for _ in range(n):
         out *= x
@@ -122,10 +122,32 @@ def _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2):  # noqa: ANN00
 
 @njit(cache=True)
 def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
-    q, alive, order, sorted_keys, cell, sense_range,
-    noise_std, dropout, h_drop, h_n1, h_n2,
-    rep_on, delta, k1, gain1, smooth1, floor1,
-    prox_on, eps, band, k2, gain2, smooth2, floor2, adj_ptr, adj_idx,
+    q,
+    alive,
+    order,
+    sorted_keys,
+    cell,
+    sense_range,
+    noise_std,
+    dropout,
+    h_drop,
+    h_n1,
+    h_n2,
+    rep_on,
+    delta,
+    k1,
+    gain1,
+    smooth1,
+    floor1,
+    prox_on,
+    eps,
+    band,
+    k2,
+    gain2,
+    smooth2,
+    floor2,
+    adj_ptr,
+    adj_idx,
     want_energy,
 ):
     """Pair terms of eq. 3 for every living robot.

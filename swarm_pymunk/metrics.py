@@ -40,10 +40,13 @@ def edge_lengths(q: np.ndarray, edges: np.ndarray, alive: np.ndarray) -> np.ndar
 
 
 def converged_time(
-    times: np.ndarray, boundary_error_max: np.ndarray, max_speed: np.ndarray,
-    tolerance: float, speed_tolerance: float,
+    times: np.ndarray,
+    boundary_error_max: np.ndarray,
+    max_speed: np.ndarray,
+    tolerance: float,
+    speed_tolerance: float,
 ) -> float | None:
-    """First time from which boundary error < tolerance and speed < speed_tolerance hold to the end."""
+    """First time from which boundary error < tolerance and speed < speed_tolerance hold on."""
     ok = (boundary_error_max < tolerance) & (max_speed < speed_tolerance)
     if len(ok) == 0 or not ok[-1]:
         return None

@@ -75,7 +75,9 @@ def _read_yaml(text: str, source: str) -> tuple[Any, Lines]:
             "", f"YAML syntax error: {problem}", mark.line + 1 if mark else None, source
         ) from None
     if node is None:
-        raise ScenarioError("", "the file is empty: expected a mapping with robots and shape", None, source)
+        raise ScenarioError(
+            "", "the file is empty: expected a mapping with robots and shape", None, source
+        )
     lines: Lines = {}
     _collect_lines(node, (), lines)
     try:
@@ -120,7 +122,9 @@ def _load_raw(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict[str, Any], 
     if base is None:
         return data, lines
     if not isinstance(base, str):
-        raise ScenarioError("base", f"expected a file path, got {base!r}", lines.get(("base",)), source)
+        raise ScenarioError(
+            "base", f"expected a file path, got {base!r}", lines.get(("base",)), source
+        )
     base_path = (path.parent / base) if not os.path.isabs(base) else Path(base)
     base_data, _ = _load_raw(base_path, seen + (path.resolve(),))
     base_data.pop("name", None)  # a derived scenario is named after itself
@@ -163,7 +167,9 @@ def apply_overrides(data: dict[str, Any], overrides: dict[str, Any]) -> dict[str
                     raise ScenarioError(here, f"expected a list index, got {part!r}")
                 idx = int(part)
                 if not -len(node) <= idx < len(node):
-                    raise ScenarioError(here, f"list index out of range (list has {len(node)} items)")
+                    raise ScenarioError(
+                        here, f"list index out of range (list has {len(node)} items)"
+                    )
                 if last:
                     node[idx] = copy.deepcopy(value)
                 else:
@@ -383,7 +389,9 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
                 f"expected a positive multiple of physics.dt = {dt}, got {scenario.control.period}",
             )
     if scenario.record.every < dt * (1 - 1e-9):
-        fail(("record", "every"), f"expected at least physics.dt = {dt}, got {scenario.record.every}")
+        fail(
+            ("record", "every"), f"expected at least physics.dt = {dt}, got {scenario.record.every}"
+        )
     n = scenario.robots.count
     for i, ix in enumerate(scenario.control.interactions):
         if isinstance(ix, Proximity) and not isinstance(ix.graph, str):
@@ -391,7 +399,8 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
                 if a >= n or b >= n or a == b:
                     fail(
                         ("control", "interactions", i, "graph", "edges", k),
-                        f"expected two different robot indices below robots.count = {n}, got [{a}, {b}]",
+                        f"expected two different robot indices below robots.count = {n}, "
+                        f"got [{a}, {b}]",
                     )
         if isinstance(ix, Repulsion) and scenario.robots.max_radius >= ix.range / 2:
             warnings.warn(

@@ -91,7 +91,9 @@ class Sensor:
         seed: seed of the noise and dropout hash.
     """
 
-    def __init__(self, sensing_range: float, noise_std: float = 0.0, dropout: float = 0.0, seed: int = 0):
+    def __init__(
+        self, sensing_range: float, noise_std: float = 0.0, dropout: float = 0.0, seed: int = 0
+    ):
         self.range = float(sensing_range)
         self.noise_std = float(noise_std)
         self.dropout = float(dropout)

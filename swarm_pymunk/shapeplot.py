@@ -45,7 +45,9 @@ def plot_shapes(
     rows = -(-n // cols)
     aspect = [_aspect(s) for s in shapes]
     panel_w = 6.0
-    panel_h = panel_w * min(max(max(aspect), 0.4), 1.6)
+    # the axes get the panel width less the colour bar and labels (~1.6 in), and an equal
+    # aspect ratio; add room for the title and the x label
+    panel_h = (panel_w - 1.6) * min(max(max(aspect), 0.25), 2.5) + 1.1
     fig, axes = plt.subplots(
         rows, cols, figsize=(panel_w * cols, panel_h * rows + 0.4), squeeze=False
     )

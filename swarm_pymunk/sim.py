@@ -112,7 +112,8 @@ def prepare(scenario: Scenario, rng: np.random.Generator) -> Setup:
             long = infeasible_edges(edges, start, ix.range)
             if len(long):
                 lengths = np.hypot(*(start[long[:, 0]] - start[long[:, 1]]).T)
-                shown = ", ".join(f"[{a}, {b}] ({r:.3g} m)" for (a, b), r in zip(long[:5].tolist(), lengths))
+                pairs = zip(long[:5].tolist(), lengths[:5].tolist(), strict=True)
+                shown = ", ".join(f"[{a}, {b}] ({r:.3g} m)" for (a, b), r in pairs)
                 raise ScenarioError(
                     path,
                     f"G_d must be a subgraph of the initial proximity graph: {len(long)} edge(s) "
@@ -120,7 +121,9 @@ def prepare(scenario: Scenario, rng: np.random.Generator) -> Setup:
                 )
     shapes = scenario_shapes(scenario)
     sensing_seed = int(rng.integers(0, 2**63 - 1))
-    return Setup(radii, masses, frictions, elasticities, nominal, start, edges, shapes, sensing_seed)
+    return Setup(
+        radii, masses, frictions, elasticities, nominal, start, edges, shapes, sensing_seed
+    )
 
 
 def simulate(scenario: Scenario, *, progress: bool = False) -> Result:
@@ -137,7 +140,12 @@ def simulate(scenario: Scenario, *, progress: bool = False) -> Result:
     n = scenario.robots.count
     world = World(scenario, st.start, st.radii, st.masses, st.frictions, st.elasticities)
     controller = Controller(scenario.control, st.edges, n)
-    sensor = Sensor(scenario.sensing_range, scenario.sensing.noise_std, scenario.sensing.dropout, st.sensing_seed)
+    sensor = Sensor(
+        scenario.sensing_range,
+        scenario.sensing.noise_std,
+        scenario.sensing.dropout,
+        st.sensing_seed,
+    )
     loop = _Loop(scenario, st, world, controller, sensor, rng)
     status, reason = "completed", ""
     try:
@@ -164,7 +172,12 @@ class _Loop:
         rng: np.random.Generator,
     ):
         self.sc, self.st, self.world, self.ctl, self.sensor, self.rng = (
-            scenario, st, world, controller, sensor, rng,
+            scenario,
+            st,
+            world,
+            controller,
+            sensor,
+            rng,
         )
         n = scenario.robots.count
         self.n = n
@@ -218,7 +231,9 @@ class _Loop:
         for k in range(self.n_steps):
             self.step_index = k
             self.t = k * self.dt
-            event_due = next_event < len(self.events) and self.t >= self.events[next_event].at - 1e-9
+            event_due = (
+                next_event < len(self.events) and self.t >= self.events[next_event].at - 1e-9
+            )
             control_due = k % self.sub == 0
             record_due = k % self.rec == 0
             if control_due or record_due or event_due or self.friction:
@@ -250,7 +265,11 @@ class _Loop:
         speed2 = v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1]  # removed robots keep finite stale values
         if not (speed2.max() <= self.max_speed2 and math.isfinite(q.sum())):
             self._blow_up(speed2)
-        if self.schedule and self.schedule[0].at != "converged" and self.t >= self.schedule[0].at - 1e-9:
+        if (
+            self.schedule
+            and self.schedule[0].at != "converged"
+            and self.t >= self.schedule[0].at - 1e-9
+        ):
             self._switch_shape()
         want_energy = self.step_index % self.rec == 0
         if self.compiled:
@@ -270,13 +289,19 @@ class _Loop:
             dist = np.abs(out.s) / np.maximum(np.hypot(out.grad_s[:, 0], out.grad_s[:, 1]), 1e-12)
             if self.explore:
                 self._explore(dist, speed2)
-            if converged_due and np.all(dist[alive] < self.tol) and np.all(speed2[alive] < self.speed_tol**2):
+            if (
+                converged_due
+                and np.all(dist[alive] < self.tol)
+                and np.all(speed2[alive] < self.speed_tol**2)
+            ):
                 self._switch_shape()
         self.force = actuate(u, self.st.nominal_mass, self.max_force)
         self.tick += 1
 
     def _blow_up(self, speed2: np.ndarray) -> None:
-        bad = self.alive & ~(np.isfinite(speed2) & np.isfinite(self.q).all(axis=1) & (speed2 <= self.max_speed2))
+        bad = self.alive & ~(
+            np.isfinite(speed2) & np.isfinite(self.q).all(axis=1) & (speed2 <= self.max_speed2)
+        )
         i = int(np.flatnonzero(bad)[0]) if bad.any() else -1
         sp = math.sqrt(speed2[i]) if np.isfinite(speed2[i]) else float("nan")
         raise BlowUp(
@@ -310,15 +335,19 @@ class _Loop:
             if ev.robots is not None:
                 who = np.array(sorted(set(ev.robots) & set(living.tolist())), dtype=np.int64)
             else:
-                who = np.sort(self.rng.choice(living, size=min(ev.count, len(living)), replace=False))
+                who = np.sort(
+                    self.rng.choice(living, size=min(ev.count, len(living)), replace=False)
+                )
             self.world.remove(who)
             self.alive[who] = False
             self.all_alive = bool(self.alive.all())
             self.force[who] = 0.0
             self.log.append({"t": self.t, "kind": "remove_robots", "robots": who.tolist()})
         else:
-            who = living if ev.robots == "all" else np.array(
-                [r for r in ev.robots if self.alive[r]], dtype=np.int64
+            who = (
+                living
+                if ev.robots == "all"
+                else np.array([r for r in ev.robots if self.alive[r]], dtype=np.int64)
             )
             ang = self.rng.uniform(0.0, 2 * np.pi, len(who))
             self.v[who] += ev.speed * np.column_stack([np.cos(ang), np.sin(ang)])
@@ -366,7 +395,9 @@ class _Loop:
             md = min_pair_distance(qa)
         ser["min_distance"][f] = md if math.isfinite(md) else np.nan
         self.min_sep = min(self.min_sep, md)
-        ser["max_speed"][f] = float(np.sqrt(np.max(np.einsum("ij,ij->i", va, va)))) if len(va) else 0.0
+        ser["max_speed"][f] = (
+            float(np.sqrt(np.max(np.einsum("ij,ij->i", va, va)))) if len(va) else 0.0
+        )
         ser["contacts"][f] = sum(self.world.contacts.values())
         ser["shape_index"][f] = self.shape_index
         ser["n_alive"][f] = int(alive.sum())
@@ -406,7 +437,12 @@ class _Loop:
         )
 
     def _final_metrics(
-        self, times: np.ndarray, pos: np.ndarray, alive: np.ndarray, series: dict[str, np.ndarray], wall: float
+        self,
+        times: np.ndarray,
+        pos: np.ndarray,
+        alive: np.ndarray,
+        series: dict[str, np.ndarray],
+        wall: float,
     ) -> dict[str, Any]:
         m: dict[str, Any] = {}
         if len(times) == 0:
@@ -460,7 +496,10 @@ def _progress_bar(scenario: Scenario, progress: bool) -> Any:
         total=round(scenario.n_steps * scenario.physics.dt, 6),
         unit="sim s",
         desc=scenario.name,
-        bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s [{elapsed}<{remaining}{postfix}]",
+        bar_format=(
+            "{desc}: {percentage:3.0f}%|{bar}| {n:.1f}/{total:.1f} s "
+            "[{elapsed}<{remaining}{postfix}]"
+        ),
     )
 
 
@@ -491,7 +530,11 @@ def _git_describe() -> str | None:
     try:
         out = subprocess.run(
             ["git", "describe", "--always", "--dirty", "--tags"],
-            cwd=here, capture_output=True, text=True, timeout=5, check=False,
+            cwd=here,
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=False,
         )
     except (OSError, subprocess.SubprocessError):
         return None

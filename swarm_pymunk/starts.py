@@ -56,7 +56,9 @@ def _hex_cluster(
 ) -> np.ndarray:
     k = int(math.ceil(math.sqrt(n))) + 2
     ii, jj = np.meshgrid(np.arange(-k, k + 1), np.arange(-k, k + 1))
-    pts = np.column_stack([(ii + 0.5 * (jj % 2)).ravel(), (jj * math.sqrt(3) / 2).ravel()]) * spacing
+    pts = (
+        np.column_stack([(ii + 0.5 * (jj % 2)).ravel(), (jj * math.sqrt(3) / 2).ravel()]) * spacing
+    )
     d = np.hypot(pts[:, 0], pts[:, 1])
     order = np.lexsort((np.arctan2(pts[:, 1], pts[:, 0]), np.round(d, 9)))
     pts = pts[order[:n]]

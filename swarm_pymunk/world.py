@@ -59,7 +59,9 @@ class World:
         self.space.collision_slop = phys.collision_slop
         self.n = len(positions)
         self.bodies: list[pymunk.Body] = []
-        robot_filter = pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
+        robot_filter = (
+            pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
+        )
         for i in range(self.n):  # setup only
             m, r = float(masses[i]), float(radii[i])
             body = pymunk.Body(m, pymunk.moment_for_circle(m, 0.0, r))
@@ -223,7 +225,10 @@ def overlapping_obstacles(
     if scenario.arena is not None:
         x0, y0, x1, y1 = scenario.arena.box
         outside = (
-            (positions[:, 0] < x0) | (positions[:, 0] > x1) | (positions[:, 1] < y0) | (positions[:, 1] > y1)
+            (positions[:, 0] < x0)
+            | (positions[:, 0] > x1)
+            | (positions[:, 1] < y0)
+            | (positions[:, 1] > y1)
         )
         bad = sorted(set(bad) | set(np.flatnonzero(outside).tolist()))
     return bad

@@ -21,8 +21,11 @@ SMALL = {
 
 def cli(*args, cwd=None, timeout=120):
     return subprocess.run(
-        [sys.executable, "-m", "swarm_pymunk", *args], capture_output=True, text=True,
-        cwd=cwd, timeout=timeout,
+        [sys.executable, "-m", "swarm_pymunk", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=timeout,
     )
 
 
@@ -35,7 +38,9 @@ def write(tmp_path, data, name="s.yaml"):
 def test_run_writes_the_result_directory(tmp_path):
     p = write(tmp_path, SMALL)
     out = tmp_path / "out"
-    r = cli("run", str(p), "--out", str(out), "--video", "none", "--set", "robots.count=9", "--quiet")
+    r = cli(
+        "run", str(p), "--out", str(out), "--video", "none", "--set", "robots.count=9", "--quiet"
+    )
     assert r.returncode == 0, r.stderr
     for f in ("scenario.yaml", "manifest.json", "metrics.json", "trajectory.npz"):
         assert (out / f).is_file()
@@ -43,9 +48,20 @@ def test_run_writes_the_result_directory(tmp_path):
     assert manifest["status"] == "completed" and manifest["seed"] == 0
     assert manifest["pymunk"].startswith("7.")
     metrics = json.loads((out / "metrics.json").read_text())
-    for key in ("boundary_error_mean", "boundary_error_max", "on_boundary_fraction", "min_separation",
-                "spacing_cv", "max_edge_length", "edges_kept", "energy_final", "energy_increase_max",
-                "converged_time", "contacts", "wall_time"):
+    for key in (
+        "boundary_error_mean",
+        "boundary_error_max",
+        "on_boundary_fraction",
+        "min_separation",
+        "spacing_cv",
+        "max_edge_length",
+        "edges_kept",
+        "energy_final",
+        "energy_increase_max",
+        "converged_time",
+        "contacts",
+        "wall_time",
+    ):
         assert key in metrics
     res = Result.load(out)
     assert res.positions.shape == (21, 9, 2)
@@ -79,8 +95,21 @@ def test_ctrl_c_keeps_what_was_recorded(tmp_path):
     p = write(tmp_path, data)
     out = tmp_path / "out"
     proc = subprocess.Popen(
-        [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--out", str(out), "--video", "none", "--quiet"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        [
+            sys.executable,
+            "-m",
+            "swarm_pymunk",
+            "run",
+            str(p),
+            "--out",
+            str(out),
+            "--video",
+            "none",
+            "--quiet",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
     )
     time.sleep(4.0)
     proc.send_signal(signal.SIGINT)
@@ -109,7 +138,10 @@ def test_schema_check_and_help(tmp_path):
     assert cli().returncode == 2
 
 
-@pytest.mark.parametrize("entry", [["-m", "swarm_pymunk"], ["-c", "from swarm_pymunk.cli import main; raise SystemExit(main())"]])
+@pytest.mark.parametrize(
+    "entry",
+    [["-m", "swarm_pymunk"], ["-c", "from swarm_pymunk.cli import main; raise SystemExit(main())"]],
+)
 def test_entry_points_agree(entry):
     r = subprocess.run([sys.executable, *entry, "--version"], capture_output=True, text=True)
     assert r.returncode == 0 and "swarm_pymunk" in r.stdout

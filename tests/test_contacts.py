@@ -12,14 +12,20 @@ def pair_overlap(positions, radii):
 
 
 def test_contact_without_repulsion_never_overlaps_beyond_slop_and_is_counted():
-    sc = load_scenario({
-        "duration": 20,
-        "physics": {"collisions": True, "collision_slop": 0.005},
-        "robots": {"count": 40, "radius": 0.5, "start": {"kind": "positions", "xy": star_block_start()}},
-        "shape": {"kind": "star", "radius": 14},
-        "control": {"damping": 2.0},
-        "record": {"every": 0.05},
-    })
+    sc = load_scenario(
+        {
+            "duration": 20,
+            "physics": {"collisions": True, "collision_slop": 0.005},
+            "robots": {
+                "count": 40,
+                "radius": 0.5,
+                "start": {"kind": "positions", "xy": star_block_start()},
+            },
+            "shape": {"kind": "star", "radius": 14},
+            "control": {"damping": 2.0},
+            "record": {"every": 0.05},
+        }
+    )
     r = simulate(sc)
     assert r.status == "completed"
     assert r.metrics["contacts_robot_robot"] > 10
@@ -31,12 +37,18 @@ def test_contact_without_repulsion_never_overlaps_beyond_slop_and_is_counted():
 
 
 def test_repulsion_with_delta_above_two_radii_prevents_all_robot_contacts():
-    sc = load_scenario({
-        "duration": 30,
-        "robots": {"count": 30, "radius": 0.3, "start": {"kind": "ring", "radius": 19, "jitter": 2.0}},
-        "shape": {"kind": "star", "radius": 14},
-        "control": {"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]},
-    })
+    sc = load_scenario(
+        {
+            "duration": 30,
+            "robots": {
+                "count": 30,
+                "radius": 0.3,
+                "start": {"kind": "ring", "radius": 19, "jitter": 2.0},
+            },
+            "shape": {"kind": "star", "radius": 14},
+            "control": {"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]},
+        }
+    )
     r = simulate(sc)
     assert r.metrics["contacts_robot_robot"] == 0
     assert r.metrics["min_separation"] > 2 * 0.3
@@ -44,17 +56,21 @@ def test_repulsion_with_delta_above_two_radii_prevents_all_robot_contacts():
 
 
 def test_obstacles_and_walls_are_hit_and_counted():
-    sc = load_scenario({
-        "duration": 10,
-        "robots": {"count": 12, "radius": 0.3, "start": {"kind": "ring", "radius": 4.0}},
-        "shape": {"kind": "circle", "radius": 12.0},
-        "obstacles": [{"kind": "circle", "center": [0, 8], "radius": 1.5},
-                      {"kind": "box", "center": [8, 0], "size": [1, 3]},
-                      {"kind": "segment", "a": [-8, -3], "b": [-8, 3], "radius": 0.1},
-                      {"kind": "polygon", "points": [[0, -8], [1.5, -9.5], [-1.5, -9.5]]}],
-        "arena": {"kind": "walls", "box": [-10, -10, 10, 10]},
-        "control": {"damping": 2.0},
-    })
+    sc = load_scenario(
+        {
+            "duration": 10,
+            "robots": {"count": 12, "radius": 0.3, "start": {"kind": "ring", "radius": 4.0}},
+            "shape": {"kind": "circle", "radius": 12.0},
+            "obstacles": [
+                {"kind": "circle", "center": [0, 8], "radius": 1.5},
+                {"kind": "box", "center": [8, 0], "size": [1, 3]},
+                {"kind": "segment", "a": [-8, -3], "b": [-8, 3], "radius": 0.1},
+                {"kind": "polygon", "points": [[0, -8], [1.5, -9.5], [-1.5, -9.5]]},
+            ],
+            "arena": {"kind": "walls", "box": [-10, -10, 10, 10]},
+            "control": {"damping": 2.0},
+        }
+    )
     r = simulate(sc)
     assert r.metrics["contacts_robot_obstacle"] >= 4
     q = r.final_positions

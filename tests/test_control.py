@@ -36,7 +36,9 @@ def two_robot_u(ctl, qi, qj, sensing_range=20.0):
 @given(r=st.floats(0.3, 1.95), angle=st.floats(0, 6.28))
 def test_repulsion_force_is_minus_gradient_of_potential(cutoff, r, angle):
     law = RepulsionLaw(delta=2.0, k=4, gain=1.0, smooth=cutoff == "smooth", floor=0.1)
-    ctl = Controller(control_block({"kind": "repulsion", "range": 2.0, "cutoff": cutoff}), np.zeros((0, 2)), 2)
+    ctl = Controller(
+        control_block({"kind": "repulsion", "range": 2.0, "cutoff": cutoff}), np.zeros((0, 2)), 2
+    )
     qj = np.array([0.3, -0.2])
     qi = qj + r * np.array([np.cos(angle), np.sin(angle)])
     u, _ = two_robot_u(ctl, qi, qj)
@@ -60,7 +62,8 @@ def test_proximity_force_is_minus_gradient_of_potential(cutoff, r, angle):
     law = ProximityLaw(epsilon=10.0, band=5.0, k=4, gain=1.0, smooth=cutoff == "smooth", floor=0.05)
     ctl = Controller(
         control_block({"kind": "proximity", "range": 10.0, "band": 5.0, "cutoff": cutoff}),
-        np.array([[0, 1]]), 2,
+        np.array([[0, 1]]),
+        2,
     )
     qj = np.array([1.0, 2.0])
     qi = qj + r * np.array([np.cos(angle), np.sin(angle)])
@@ -100,7 +103,8 @@ def test_hand_value_of_repulsion_and_proximity():
 def test_singularities_are_clipped_and_counted_never_nan():
     ctl = Controller(
         control_block({"kind": "repulsion", "range": 2.0}, {"kind": "proximity", "range": 10.0}),
-        np.array([[0, 1], [2, 3]]), 4,
+        np.array([[0, 1], [2, 3]]),
+        4,
     )
     q = np.array([[0.0, 0.0], [0.0, 0.0], [20.0, 0.0], [29.9999999, 0.0]])
     sensed = Sensor(10.5).sense(q)

@@ -52,13 +52,24 @@ def test_pymunk_loop_matches_ideal_integration_to_1e_6_after_10_s():
         {
             "duration": 10.0,
             "physics": {"dt": DT, "collisions": False},
-            "robots": {"count": n, "mass": 1.7, "radius": 0.3, "start": {"kind": "positions", "xy": start.tolist()}},
+            "robots": {
+                "count": n,
+                "mass": 1.7,
+                "radius": 0.3,
+                "start": {"kind": "positions", "xy": start.tolist()},
+            },
             "shape": {"kind": "star", "radius": R0, "amplitude": A, "lobes": K},
             "control": {
                 "damping": C,
                 "interactions": [
                     {"kind": "repulsion", "range": DELTA, "exponent": K1},
-                    {"kind": "proximity", "range": EPS, "band": BAND, "exponent": K2, "graph": "path"},
+                    {
+                        "kind": "proximity",
+                        "range": EPS,
+                        "band": BAND,
+                        "exponent": K2,
+                        "graph": "path",
+                    },
                 ],
             },
             "record": {"every": 0.5},
@@ -125,12 +136,19 @@ def det_scenario():
         {
             "seed": 7,
             "duration": 4.0,
-            "robots": {"count": 25, "radius": {"mean": 0.3, "spread": 0.05}, "mass": {"mean": 1.0, "spread": 0.3},
-                       "start": {"kind": "uniform", "box": [15, -8, 25, 8]}},
+            "robots": {
+                "count": 25,
+                "radius": {"mean": 0.3, "spread": 0.05},
+                "mass": {"mean": 1.0, "spread": 0.3},
+                "start": {"kind": "uniform", "box": [15, -8, 25, 8]},
+            },
             "shape": {"kind": "star", "radius": 14},
             "sensing": {"noise_std": 0.02, "dropout": 0.1},
             "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
-            "events": [{"kind": "kick", "at": 1.0, "speed": 0.5}, {"kind": "remove_robots", "at": 2.0, "count": 3}],
+            "events": [
+                {"kind": "kick", "at": 1.0, "speed": 0.5},
+                {"kind": "remove_robots", "at": 2.0, "count": 3},
+            ],
         }
     )
 
@@ -171,13 +189,25 @@ def test_mass_mismatch_changes_transient_not_final_formation():
     from swarm_pymunk.metrics import min_pair_distance
 
     def run(mass):
-        return simulate(load_scenario({
-            "duration": 60,
-            "robots": {"count": 30, "mass": mass, "nominal_mass": 1.0,
-                       "start": {"kind": "ring", "radius": 19, "jitter": 2.0}},
-            "shape": {"kind": "star", "radius": 14},
-            "control": {"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]},
-        }))
+        return simulate(
+            load_scenario(
+                {
+                    "duration": 60,
+                    "robots": {
+                        "count": 30,
+                        "mass": mass,
+                        "nominal_mass": 1.0,
+                        "start": {"kind": "ring", "radius": 19, "jitter": 2.0},
+                    },
+                    "shape": {"kind": "star", "radius": 14},
+                    "control": {
+                        "damping": 2.0,
+                        "interactions": [{"kind": "repulsion", "range": 2.0}],
+                    },
+                }
+            )
+        )
+
     a, b = run(1.0), run(2.0)  # true mass = nominal, and twice the nominal
     assert np.abs(a.positions[10] - b.positions[10]).max() > 0.5  # the transient differs
     shape = build_shape(a.scenario.shape)

@@ -14,7 +14,11 @@ def scenario(**over):
     base = {
         "duration": 40,
         "physics": {"collisions": False},
-        "robots": {"count": 30, "radius": 0.3, "start": {"kind": "ring", "radius": 19, "jitter": 2}},
+        "robots": {
+            "count": 30,
+            "radius": 0.3,
+            "start": {"kind": "ring", "radius": 19, "jitter": 2},
+        },
         "shape": STAR,
         "control": {"damping": 2.0},
     }
@@ -33,7 +37,9 @@ def test_prop_5_4_no_interaction_all_robots_reach_the_star():
 
 
 def test_prop_5_5_repulsion_only_all_on_boundary_and_separated():
-    sc = scenario(duration=60, control={"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]})
+    sc = scenario(
+        duration=60, control={"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]}
+    )
     r = simulate(sc)
     assert r.status == "completed"
     d = boundary_distance(build_shape(sc.shape), r.final_positions)
@@ -48,8 +54,15 @@ def test_prop_5_6_convex_shape_tree_graph_on_boundary_with_edges_below_epsilon()
     sc = scenario(
         duration=60,
         shape={"kind": "circle", "radius": 8.0},
-        robots={"count": 30, "radius": 0.3, "start": {"kind": "cluster", "center": [0.5, 0.3], "spacing": 1.0}},
-        control={"damping": 2.0, "interactions": [{"kind": "proximity", "range": 10.0, "graph": "tree"}]},
+        robots={
+            "count": 30,
+            "radius": 0.3,
+            "start": {"kind": "cluster", "center": [0.5, 0.3], "spacing": 1.0},
+        },
+        control={
+            "damping": 2.0,
+            "interactions": [{"kind": "proximity", "range": 10.0, "graph": "tree"}],
+        },
     )
     r = simulate(sc)
     assert r.status == "completed"
@@ -66,7 +79,11 @@ def energy_run(dt):
     sc = scenario(
         duration=20,
         physics={"collisions": False, "dt": dt},
-        robots={"count": 30, "radius": 0.3, "start": {"kind": "positions", "xy": star_block_start(3, 10)}},
+        robots={
+            "count": 30,
+            "radius": 0.3,
+            "start": {"kind": "positions", "xy": star_block_start(3, 10)},
+        },
         control={
             "damping": 1.0,
             "interactions": [
@@ -94,10 +111,19 @@ def test_prop_5_2_energy_non_increasing_within_integration_error():
 
 def test_hard_cutoff_energy_jumps_are_the_cutoff_not_the_integrator():
     # with the paper's hard cutoff E jumps by δ^-k1 when an edge appears; smooth removes it
-    hard = scenario(duration=10, control={"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]},
-                    physics={"collisions": False, "dt": 0.0025})
-    smooth = scenario(duration=10, control={"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0, "cutoff": "smooth"}]},
-                      physics={"collisions": False, "dt": 0.0025})
+    hard = scenario(
+        duration=10,
+        control={"damping": 2.0, "interactions": [{"kind": "repulsion", "range": 2.0}]},
+        physics={"collisions": False, "dt": 0.0025},
+    )
+    smooth = scenario(
+        duration=10,
+        control={
+            "damping": 2.0,
+            "interactions": [{"kind": "repulsion", "range": 2.0, "cutoff": "smooth"}],
+        },
+        physics={"collisions": False, "dt": 0.0025},
+    )
     rh, rs = simulate(hard), simulate(smooth)
     jump = 2.0**-4  # g(δ) with δ = 2, k1 = 4: what one new edge adds to E
     assert rh.metrics["energy_increase_max"] > 0.9 * jump

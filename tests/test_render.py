@@ -184,6 +184,18 @@ def test_trails_do_not_depend_on_the_order_frames_are_drawn(small_result):
     assert np.abs(frames[10].astype(int) - bare).sum() > 1000
 
 
+def test_densely_saved_runs_get_strided_trails():
+    dense = demo_result(demo_scenario(count=8, radius=8.0, duration=3.0, record={"every": 0.01}))
+    seq = FrameRenderer(dense, size=(120, 90), trails=3.0)
+    assert seq._trails.stride == 2  # 300 saved frames per trail -> segments of 2 frames
+    frames = {k: seq.render(k).copy() for k in range(0, 301, 3)}
+    jump = FrameRenderer(dense, size=(120, 90), trails=3.0)
+    for k in (201, 99, 150, 3):  # odd frames draw a head segment outside the sums
+        assert np.array_equal(jump.render(k), frames[k]), k
+    bare = FrameRenderer(dense, size=(120, 90), trails=0.0).render(201)
+    assert np.abs(frames[201].astype(int) - bare).sum() > 500
+
+
 def test_layers_change_the_picture(small_result):
     full = FrameRenderer(small_result, size=(200, 150)).render(10).copy()
     bare = FrameRenderer(small_result, size=(200, 150), show=["robots"]).render(10)

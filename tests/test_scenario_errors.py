@@ -1,4 +1,4 @@
-"""Malformed scenarios: each gives exit code 2 and one line naming the problem, never a traceback."""
+"""Malformed scenarios: exit code 2 and one line naming the problem, never a traceback."""
 
 import copy
 import subprocess
@@ -14,8 +14,12 @@ GOOD = {
     "duration": 1.0,
     "robots": {"count": 6, "radius": 0.3, "start": {"kind": "ring", "radius": 12}},
     "shape": {"kind": "star", "radius": 14},
-    "control": {"interactions": [{"kind": "repulsion", "range": 2.0},
-                                 {"kind": "proximity", "range": 20.0, "graph": "ring"}]},
+    "control": {
+        "interactions": [
+            {"kind": "repulsion", "range": 2.0},
+            {"kind": "proximity", "range": 20.0, "graph": "ring"},
+        ]
+    },
 }
 
 
@@ -45,7 +49,10 @@ CASES = {
     "radius-list": (bad("robots.radius", [1, 2]), "robots.radius"),
     "dt-string": (bad("physics.dt", "fast"), "physics.dt"),
     "center-scalar": (bad("shape.center", 3), "shape.center"),
-    "interactions-mapping": (bad("control.interactions", {"kind": "repulsion"}), "control.interactions"),
+    "interactions-mapping": (
+        bad("control.interactions", {"kind": "repulsion"}),
+        "control.interactions",
+    ),
     "collisions-string": (bad("physics.collisions", "maybe"), "physics.collisions"),
     # missing required keys
     "no-robots": (bad("robots", DELETE), "robots"),
@@ -63,7 +70,10 @@ CASES = {
     "unknown-interaction": (bad("control.interactions.0.rang", 2.0), "control.interactions.0.rang"),
     "unknown-sensing": (bad("sensing.noise", 0.1), "sensing.noise"),
     "unknown-kind": (bad("shape.kind", "sta"), "shape.kind"),
-    "unknown-interaction-kind": (bad("control.interactions.0.kind", "attraction"), "control.interactions.0.kind"),
+    "unknown-interaction-kind": (
+        bad("control.interactions.0.kind", "attraction"),
+        "control.interactions.0.kind",
+    ),
     # zero / negative / NaN / inf values
     "count-zero": (bad("robots.count", 0), "robots.count"),
     "count-negative": (bad("robots.count", -3), "robots.count"),
@@ -82,12 +92,35 @@ CASES = {
     "dropout-one": (bad("sensing.dropout", 1.0), "sensing.dropout"),
     "amplitude-one": (bad("shape.amplitude", 1.0), "shape.amplitude"),
     # absurd counts / infeasible starts
-    "absurd-count": (bad("robots.start", {"kind": "uniform", "box": [0, 0, 2, 2]}).replace("count: 6", "count: 100000"), "robots.start"),
-    "overlapping-start": (bad("robots.start", {"kind": "positions", "xy": [[0, 0], [0.1, 0], [5, 5], [6, 6], [7, 7], [8, 8]]}), "robots.start"),
-    "positions-count-mismatch": (bad("robots.start", {"kind": "positions", "xy": [[0, 0], [1, 1]]}), "robots.start.xy"),
-    "edge-beyond-epsilon": (bad("control.interactions.1.range", 6.0).replace("band: null", ""), "control.interactions.1.graph"),
-    "box-inverted": (bad("robots.start", {"kind": "uniform", "box": [5, 5, 0, 0]}), "robots.start.box"),
-    "edge-index-out-of-range": (bad("control.interactions.1.graph", {"edges": [[0, 9]]}), "control.interactions.1.graph.edges.0"),
+    "absurd-count": (
+        bad("robots.start", {"kind": "uniform", "box": [0, 0, 2, 2]}).replace(
+            "count: 6", "count: 100000"
+        ),
+        "robots.start",
+    ),
+    "overlapping-start": (
+        bad(
+            "robots.start",
+            {"kind": "positions", "xy": [[0, 0], [0.1, 0], [5, 5], [6, 6], [7, 7], [8, 8]]},
+        ),
+        "robots.start",
+    ),
+    "positions-count-mismatch": (
+        bad("robots.start", {"kind": "positions", "xy": [[0, 0], [1, 1]]}),
+        "robots.start.xy",
+    ),
+    "edge-beyond-epsilon": (
+        bad("control.interactions.1.range", 6.0).replace("band: null", ""),
+        "control.interactions.1.graph",
+    ),
+    "box-inverted": (
+        bad("robots.start", {"kind": "uniform", "box": [5, 5, 0, 0]}),
+        "robots.start.box",
+    ),
+    "edge-index-out-of-range": (
+        bad("control.interactions.1.graph", {"edges": [[0, 9]]}),
+        "control.interactions.1.graph.edges.0",
+    ),
     # syntax and shape of the file
     "yaml-syntax": ("robots: {count: 3\nshape: [", "line"),
     "empty-file": ("", "empty"),
@@ -107,8 +140,13 @@ def cli_results(tmp_path_factory):
         d = tmp_path_factory.mktemp(case)
         p = d / "bad.yaml"
         p.write_text(CASES[case][0])
-        r = subprocess.run([sys.executable, "-m", "swarm_pymunk", "run", str(p), "--video", "none", "--quiet"],
-                           capture_output=True, text=True, cwd=d, timeout=120)
+        r = subprocess.run(
+            [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--video", "none", "--quiet"],
+            capture_output=True,
+            text=True,
+            cwd=d,
+            timeout=120,
+        )
         return case, (r, d)
 
     with ThreadPoolExecutor(4) as pool:
@@ -133,23 +171,33 @@ def test_there_are_at_least_40_cases():
 
 def test_error_messages_name_line_value_and_suggestion(tmp_path):
     p = tmp_path / "s.yaml"
-    p.write_text("robots:\n  count: -3\n  start: {kind: ring, radius: 5}\nshape: {kind: circle, radius: 4}\n")
+    p.write_text(
+        "robots:\n  count: -3\n  start: {kind: ring, radius: 5}\nshape: {kind: circle, radius: 4}\n"
+    )
     with pytest.raises(ScenarioError) as e:
         load_scenario(p)
     assert "robots.count (line 2)" in str(e.value) and "-3" in str(e.value)
-    p.write_text("robots:\n  count: 3\n  start: {kind: ring, radius: 5}\n  mas: 2\nshape: {kind: circle, radius: 4}\n")
-    with pytest.raises(ScenarioError, match=r"robots\.mas \(line 4\): unknown key; did you mean 'mass'\?"):
+    p.write_text(
+        "robots:\n  count: 3\n  start: {kind: ring, radius: 5}\n  mas: 2\n"
+        "shape: {kind: circle, radius: 4}\n"
+    )
+    with pytest.raises(
+        ScenarioError, match=r"robots\.mas \(line 4\): unknown key; did you mean 'mass'\?"
+    ):
         load_scenario(p)
 
 
-@pytest.mark.parametrize("path,value,key", [
-    ("robots.mass", -1.0, "robots.mass"),
-    ("robots.radius", -0.2, "robots.radius"),
-    ("control.interactions.0.exponent", 5, "control.interactions.0.exponent"),
-    ("control.interactions.1.band", 30.0, "control.interactions.1.band"),
-    ("physics.dt", 0.0, "physics.dt"),
-    ("control.period", 0.025, "control.period"),
-])
+@pytest.mark.parametrize(
+    "path,value,key",
+    [
+        ("robots.mass", -1.0, "robots.mass"),
+        ("robots.radius", -0.2, "robots.radius"),
+        ("control.interactions.0.exponent", 5, "control.interactions.0.exponent"),
+        ("control.interactions.1.band", 30.0, "control.interactions.1.band"),
+        ("physics.dt", 0.0, "physics.dt"),
+        ("control.period", 0.025, "control.period"),
+    ],
+)
 def test_python_api_raises_value_error_naming_the_key(path, value, key):
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         load_scenario(GOOD, {path: value})
@@ -158,7 +206,15 @@ def test_python_api_raises_value_error_naming_the_key(path, value, key):
 def test_infeasible_start_raises_value_error_naming_robots():
     from swarm_pymunk import simulate
 
-    sc = load_scenario(GOOD, {"robots.start": {"kind": "positions", "xy": [[0, 0], [0.2, 0], [5, 5], [6, 6], [7, 7], [8, 8]]}})
+    sc = load_scenario(
+        GOOD,
+        {
+            "robots.start": {
+                "kind": "positions",
+                "xy": [[0, 0], [0.2, 0], [5, 5], [6, 6], [7, 7], [8, 8]],
+            }
+        },
+    )
     with pytest.raises(ValueError, match="robots 0 and 1 overlap"):
         simulate(sc)
     sc = load_scenario(GOOD, {"control.interactions.1.range": 5.0})

@@ -28,7 +28,9 @@ KNOWN = {
 
 
 def scenario_files():
-    return sorted(str(p.relative_to(SCENARIOS)) for p in SCENARIOS.rglob("*.yaml") if p.parts[-2] != "sweeps")
+    return sorted(
+        str(p.relative_to(SCENARIOS)) for p in SCENARIOS.rglob("*.yaml") if p.parts[-2] != "sweeps"
+    )
 
 
 def test_every_scenario_file_is_covered():
@@ -53,13 +55,24 @@ def test_scenario_validates_and_runs_briefly(rel):
 
 
 def test_fig4_variants_share_their_start_and_differ_in_interactions():
-    files = ["fig4b-star-none", "fig4c-star-repulsion", "fig4d-star-proximity-path", "fig4e-star-both"]
+    files = [
+        "fig4b-star-none",
+        "fig4c-star-repulsion",
+        "fig4d-star-proximity-path",
+        "fig4e-star-both",
+    ]
     scs = [load_scenario(SCENARIOS / "paper" / f"{f}.yaml") for f in files]
     for sc in scs[1:]:
-        assert sc.robots == scs[0].robots and sc.shape == scs[0].shape and sc.duration == scs[0].duration
+        assert (
+            sc.robots == scs[0].robots
+            and sc.shape == scs[0].shape
+            and sc.duration == scs[0].duration
+        )
     kinds = [[ix.kind for ix in sc.control.interactions] for sc in scs]
     assert kinds == [[], ["repulsion"], ["proximity"], ["repulsion", "proximity"]]
-    assert scs[3].control.interactions[0].range == 2.0 and scs[3].control.interactions[1].range == 10.0
+    assert (
+        scs[3].control.interactions[0].range == 2.0 and scs[3].control.interactions[1].range == 10.0
+    )
     assert scs[3].control.interactions[0].exponent == scs[3].control.interactions[1].exponent == 4
     assert scs[0].robots.count == 40
 
@@ -83,7 +96,10 @@ def test_set_and_base_resolve_as_documented(tmp_path):
 
     assert parse_set("robots.mass=2") == ("robots.mass", 2)
     assert parse_set("physics.collisions=false") == ("physics.collisions", False)
-    assert parse_set("robots.start={kind: ring, radius: 3}") == ("robots.start", {"kind": "ring", "radius": 3})
+    assert parse_set("robots.start={kind: ring, radius: 3}") == (
+        "robots.start",
+        {"kind": "ring", "radius": 3},
+    )
     with pytest.raises(ScenarioError, match="control.interactions.5"):
         load_scenario(sub, {"control.interactions.5.range": 3.0})
     with pytest.raises(ScenarioError, match=r"--set: expected key=value"):

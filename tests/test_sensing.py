@@ -41,8 +41,12 @@ def test_locality_moving_an_unsensed_robot_never_changes_u_i(noise, dropout):
             "robots": {"count": 60, "start": {"kind": "ring", "radius": 5}},
             "shape": {"kind": "star", "radius": 14},
             "sensing": {"noise_std": noise, "dropout": dropout},
-            "control": {"interactions": [{"kind": "repulsion", "range": 2.0},
-                                          {"kind": "proximity", "range": 6.0, "graph": "ring"}]},
+            "control": {
+                "interactions": [
+                    {"kind": "repulsion", "range": 2.0},
+                    {"kind": "proximity", "range": 6.0, "graph": "ring"},
+                ]
+            },
         }
     )
     rng = np.random.default_rng(3)
@@ -66,8 +70,10 @@ def test_locality_moving_an_unsensed_robot_never_changes_u_i(noise, dropout):
     a, b = q.copy(), q.copy()
     a[far[0]] = q[0] + [1.0, 0.0]
     b[far[0]] = q[0] + [1.1, 0.0]
-    assert not np.array_equal(ctl(a, v, sensor.sense(a, tick=7), shape).u[0],
-                              ctl(b, v, sensor.sense(b, tick=7), shape).u[0])
+    assert not np.array_equal(
+        ctl(a, v, sensor.sense(a, tick=7), shape).u[0],
+        ctl(b, v, sensor.sense(b, tick=7), shape).u[0],
+    )
 
 
 def _setup(n=80, noise=0.05, dropout=0.2, seed=0):
@@ -75,8 +81,12 @@ def _setup(n=80, noise=0.05, dropout=0.2, seed=0):
         {
             "robots": {"count": n, "start": {"kind": "ring", "radius": 5}},
             "shape": {"kind": "star", "radius": 14},
-            "control": {"interactions": [{"kind": "repulsion", "range": 2.0, "cutoff": "smooth"},
-                                          {"kind": "proximity", "range": 6.0, "graph": "ring"}]},
+            "control": {
+                "interactions": [
+                    {"kind": "repulsion", "range": 2.0, "cutoff": "smooth"},
+                    {"kind": "proximity", "range": 6.0, "graph": "ring"},
+                ]
+            },
         }
     )
     rng = np.random.default_rng(seed)
@@ -96,7 +106,10 @@ def test_compiled_kernel_equals_numpy_reference_up_to_rounding(seed):
     ref = ctl(q, v, sensor.sense(q, alive, tick=11), shape)
     fast = ctl.compiled(q, v, alive, sensor, 11, shape, want_energy=True)
     np.testing.assert_allclose(fast.u[alive], ref.u[alive], rtol=1e-12, atol=1e-9)
-    assert (fast.repulsion_clips, fast.proximity_clips) == (ref.repulsion_clips, ref.proximity_clips)
+    assert (fast.repulsion_clips, fast.proximity_clips) == (
+        ref.repulsion_clips,
+        ref.proximity_clips,
+    )
     assert fast.repulsion_clips >= 2
     assert fast.min_distance == pytest.approx(ref.min_distance, abs=1e-12)
     assert fast.repulsion_energy == pytest.approx(ctl.repulsion_energy(q, alive), rel=1e-12)

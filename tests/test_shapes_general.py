@@ -298,3 +298,13 @@ def test_every_scenario_shape_builds(root=ROOT):
         (shape,) = scenario_shapes(scenario)
         assert shape.value(np.array([[100.0, 100.0]]))[0] > 0  # outside far away
     assert (root / "scenarios/shapes/heart-mask.png").stat().st_size < 20_000
+
+
+def test_union_parts_warn_under_their_own_key():
+    block = {
+        "kind": "union",
+        "shapes": [{"kind": "circle", "center": [-20, 0], "radius": 3}, trap_block()],
+    }
+    with pytest.warns(ScenarioWarning, match=r"^shape\.shapes\.1: f = s² has 1 local minimum"):
+        union = build(block)
+    assert union.value(np.array([[-20.0, 3.0]]))[0] == pytest.approx(0.0, abs=1e-9)

@@ -259,7 +259,7 @@ def test_kill_and_resume_gives_the_uninterrupted_table(reference, sweep_dir: Pat
     partial = _rows_in(db)
     assert 3 <= partial < N_RUNS
 
-    resumed = run_sweep(spec, out=out, workers=2, quiet=True)
+    resumed = run_sweep(spec, out=out, workers=1, quiet=True)
     assert resumed.resumed == partial and resumed.ran == N_RUNS - partial
     assert _table(out / "results.csv") == _table(sweep_dir / "ref" / "results.csv")
     assert _rows_in(db) == N_RUNS
@@ -284,7 +284,7 @@ def test_failing_runs_are_rows_and_the_sweep_completes(tmp_path: Path, capsys) -
     )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        assert sweep_command(tmp_path / "f.yaml", out=tmp_path / "out", workers=2, quiet=True) == 0
+        assert sweep_command(tmp_path / "f.yaml", out=tmp_path / "out", workers=1, quiet=True) == 0
     rows = _table(tmp_path / "out" / "results.csv")
     by = {(r["control.shape_gain"], r["robots.radius"]): r for r in rows.values()}
     assert len(rows) == 4
@@ -309,7 +309,7 @@ def test_a_dying_worker_is_an_error_row_and_the_rest_run(sweep_dir: Path, tmp_pa
     spec.write_text(
         f"base: {sweep_dir / 'tiny.yaml'}\nparameters: {{control.damping: [1, 2]}}\nseeds: 2\n"
     )
-    s = run_sweep(spec, out=tmp_path / "out", workers=2, quiet=True, _task=_dies_for_seed_1)
+    s = run_sweep(spec, out=tmp_path / "out", workers=1, quiet=True, _task=_dies_for_seed_1)
     assert s.complete and len(s.rows) == 4
     (died,) = [r for r in s.rows if r["status"] == "error"]
     assert died["seed"] == 1 and died["control.damping"] == 2

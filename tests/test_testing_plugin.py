@@ -330,9 +330,9 @@ def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
             """
         )
     )
-    res = pytester.runpytest_subprocess(*plugin_args())
+    res = pytester.runpytest_subprocess(*plugin_args(), "-v")
     res.assert_outcomes(passed=2, failed=2)
-    res.stdout.fnmatch_lines(["*test_cached PASSED*", "*test_golden PASSED*"], consecutive=False)
+    res.stdout.fnmatch_lines(["*::test_cached PASSED*", "*::test_golden PASSED*"])
     res.stdout.fnmatch_lines(["*File not found in data directory, created:*"])
     res.stdout.fnmatch_lines(["*scenario 'nope.yaml' not found; tried*"])
     written = yaml.safe_load((pytester.path / "test_real" / "test_new_golden.yml").read_text())

@@ -1,7 +1,8 @@
+# yaml-language-server: $schema=../../renders/scenario.schema.json
 # Paper Fig. 3: the letter P, whose zero set has an outer and an inner boundary (§6-§7).
 # Robots start roughly uniform over the letter's box, so both boundaries are reached
 # (starting all outside, they would have to cross the outer one to reach the hole).
-# Capacity (swarm-pymunk check): boundary ≈ 70 m, N_max ≈ 34 for δ = 1 m > N = 30.
+# Capacity (swarm-pymunk check): boundary ≈ 70 m, N_max = 34 for δ = 1 m > N = 30.
 name: fig3-letter-P
 seed: 3
 duration: 30.0

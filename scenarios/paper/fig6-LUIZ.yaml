@@ -1,6 +1,9 @@
+# yaml-language-server: $schema=../../renders/scenario.schema.json
 # Paper Fig. 5-6: 90 robots spread along the disjoint letters L, U, I, Z (§6-§7).
 # One thin-plate spline through the four glyph outlines (DejaVu Sans, 14 m tall).
-# Capacity (swarm-pymunk check): boundary ≈ 216 m, N_max ≈ 107 for δ = 1 m > N = 90.
+# Capacity (swarm-pymunk check): boundary ≈ 215 m, N_max = 98 for δ = 1 m > N = 90.
+# Glyph corners bend tighter than δ and the Z has acute corners (assumptions 2, 3), as
+# the paper's letters do: `check` reports them; the robots still reach ∂S.
 name: fig6-LUIZ
 seed: 6
 duration: 40.0

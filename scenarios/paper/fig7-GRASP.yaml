@@ -1,7 +1,8 @@
+# yaml-language-server: $schema=../../renders/scenario.schema.json
 # Paper Fig. 7: dynamic shape change. 55 robots form G, then R, A, S and P in turn, each
 # letter's field switched in once the previous letter has converged (all robots within
 # metrics.tolerance of ∂S and slower than metrics.speed_tolerance).
-# Capacity (swarm-pymunk check): the shortest outline, S (≈ 103 m), holds N_max ≈ 62 for
+# Capacity (swarm-pymunk check): the shortest outline, P (≈ 96 m), holds N_max = 62 for
 # δ = 0.75 m > N = 55. Glyph corners bend tighter than δ (assumption 2), as in the paper.
 name: fig7-GRASP
 seed: 7

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../renders/scenario.schema.json
 # A shape from a black-and-white mask (dark = inside): heart-mask.png, made by
 # make_mask.py beside this file. Its contour is scaled to 16 m tall and fitted by a TPS.
 # Capacity (swarm-pymunk check): boundary ≈ 52 m, N_max = 25 for δ = 1 m > N = 20.

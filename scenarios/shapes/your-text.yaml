@@ -1,7 +1,8 @@
+# yaml-language-server: $schema=../../renders/scenario.schema.json
 # Any word as a target: ROBOT in DejaVu Serif (bundled with matplotlib), 10 m tall.
 # Holes (O, B, R) are boundaries too. Change `text`, `font` and `height` to taste; check
 # the capacity with `swarm-pymunk check` (N < N_max) and look at the field with
-# `swarm-pymunk shape`.
+# `swarm-pymunk shape` (capacity: boundary ≈ 285 m, N_max = 172 for δ = 0.75 m > N = 80).
 name: your-text
 seed: 5
 duration: 40.0

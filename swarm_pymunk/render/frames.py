@@ -7,7 +7,7 @@ The fixed layers (background, heat map, obstacles, arena, boundary) come from
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -261,14 +261,16 @@ class FrameRenderer:
         d = dist[alive]
         series = res.series or {}
 
-        def pick(name: str, fallback: float) -> float:
+        def pick(name: str, fallback: Callable[[], float]) -> float:
+            """The engine's value of series `name` at frame k, else computed here."""
             v = series.get(name)
-            return float(v[k]) if v is not None and len(v) > k else fallback
+            return float(v[k]) if v is not None and len(v) > k else fallback()
 
-        shape = self.shapes[si]
-        phi = pick("phi_S", float(np.sum(shape.value(np.asarray(self.positions[k])[alive]) ** 2)))
-        emax = pick("boundary_error_max", float(d.max()) if d.size else float("nan"))
-        emean = pick("boundary_error_mean", float(d.mean()) if d.size else float("nan"))
+        nan = float("nan")
+        q = np.asarray(self.positions[k])[alive]
+        phi = pick("phi_S", lambda: float(np.sum(self.shapes[si].value(q) ** 2)))
+        emax = pick("boundary_error_max", lambda: float(d.max()) if d.size else nan)
+        emean = pick("boundary_error_mean", lambda: float(d.mean()) if d.size else nan)
         on = int(np.sum(d <= self.tolerance))
         n_text = f"{n_alive}" if n_alive == self.n else f"{n_alive}/{self.n}"
         lines = [

@@ -1,6 +1,7 @@
 """Fading trails as exact sliding-window sums, so a video frame costs only its new segments.
 
-The segment of robot i between saved frames j-1 and j ("segment j") has opacity
+The segment of robot i between saved frames j-1 and j ("segment j"; with densely saved
+frames, j − stride and j) has opacity
 a · (1 − (t_k − t_j) / T) in frame k while t_k − T < t_j ≤ t_k (T: trail length, s). That
 is linear in t_j, so with R_j the coverage raster of segment j the whole trail is
 
@@ -21,6 +22,7 @@ from swarm_pymunk.render.view import View
 
 _SCALE = 4096  # fixed-point units per unit of coverage weight
 _MIN_ALPHA = 0.5 / 255.0
+_MAX_SEGMENTS = 240  # per trail: denser saves are strided, which bounds the layers kept
 
 
 class Trails:
@@ -65,14 +67,20 @@ class Trails:
         if self.colours is not None:
             self.c0 = np.zeros((npx, 3), dtype=np.int64)
             self.c1 = np.zeros((npx, 3), dtype=np.int64)
-        self.window = range(1, 1)  # segment indices j currently summed
+        # Segment j joins saved frames j - stride and j (j a multiple of stride), so a
+        # trail has at most about _MAX_SEGMENTS segments however densely frames were saved.
+        steps = np.diff(self.times)
+        dt = float(np.median(steps)) if steps.size else 1.0
+        self.stride = max(1, int(np.ceil(self.seconds / max(dt, 1e-12) / _MAX_SEGMENTS)))
+        self.window = range(self.stride, self.stride, self.stride)  # segments now summed
         self._layers: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray | None]] = {}
         self._touched: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def window_for(self, k: int) -> range:
-        """Segments j shown in frame k: t_k − T < t_j ≤ t_k, j ≥ 1."""
+        """Segments j shown in frame k: t_k − T < t_j ≤ t_k, j a positive multiple of stride."""
         lo = int(np.searchsorted(self.tq, self.tq[k] - self.span_q, side="right"))
-        return range(max(lo, 1), k + 1)
+        m = self.stride
+        return range(max(-(-lo // m) * m, m), k + 1, m)
 
     def draw(self, k: int) -> None:
         """Update the sums to frame k's window and composite the trails."""
@@ -83,19 +91,27 @@ class Trails:
             touched = np.flatnonzero(self.s0 > 0)  # (a bool scan is 2x faster)
             self._touched = (touched, self.s0[touched], self.s1[touched])
         touched, s0, s1 = self._touched
-        if touched.size == 0:
-            return
-        left = self.span_q - self.tq[k]  # (T − t_k) in µs
-        num = left * s0 + s1  # exact int64: Σ (T − t_k + t_j) R_j
-        a = np.minimum(num * (self.alpha / (self.span_q * _SCALE)), 1.0)
-        keep = a >= _MIN_ALPHA
-        touched, num, a = touched[keep], num[keep], a[keep]
-        if self.colours is None:
-            rgb = self.colour
-        else:
-            c = left * self.c0[touched] + self.c1[touched]
-            rgb = c / num[:, None]
-        self.canvas.blend(touched, rgb, a)
+        if touched.size:
+            left = self.span_q - self.tq[k]  # (T − t_k) in µs
+            num = left * s0 + s1  # exact int64: Σ (T − t_k + t_j) R_j
+            a = np.minimum(num * (self.alpha / (self.span_q * _SCALE)), 1.0)
+            keep = a >= _MIN_ALPHA
+            touched, num, a = touched[keep], num[keep], a[keep]
+            if self.colours is None:
+                rgb = self.colour
+            else:
+                rgb = (left * self.c0[touched] + self.c1[touched]) / num[:, None]
+            self.canvas.blend(touched, rgb, a)
+        head = k - k % self.stride
+        if head != k:  # strided: join the newest summed segment to the robots
+            self._draw_head(head, k)
+
+    def _draw_head(self, j: int, k: int) -> None:
+        """The segment from saved frame j to k, at full trail opacity (not in the sums)."""
+        a = self.view.to_pixel(np.asarray(self.positions[j], dtype=float))
+        b = self.view.to_pixel(np.asarray(self.positions[k], dtype=float))
+        colour = self.colour if self.colours is None else self.colours.astype(np.float32)
+        self.canvas.draw(self.canvas.strokes(a, b, self.width, colour, self.alpha))
 
     # ------------------------------------------------------------ window sums
 
@@ -132,7 +148,7 @@ class Trails:
         """Segment j's raster: unique flat pixels, integer weights, integer colour sums."""
         if j in self._layers:
             return self._layers[j]
-        a = self.view.to_pixel(np.asarray(self.positions[j - 1], dtype=float))
+        a = self.view.to_pixel(np.asarray(self.positions[j - self.stride], dtype=float))
         b = self.view.to_pixel(np.asarray(self.positions[j], dtype=float))
         pix, w, who = self.canvas.stroke_samples(a, b, self.width)
         wq = np.rint(w * _SCALE).astype(np.int64)

@@ -72,8 +72,7 @@ class Repulsion(Model):
     gain: PositiveFloat = Field(1.0, description="Multiplier of g (paper: 1).")
     floor: PositiveFloat | None = Field(
         None,
-        description="Distances below this are clipped (counted as clip events), m; "
-        "default δ/20.",
+        description="Distances below this are clipped (counted as clip events), m; default δ/20.",
     )
 
     @field_validator("exponent")
@@ -137,9 +136,7 @@ class Proximity(Model):
     @model_validator(mode="after")
     def _band_below_range(self) -> Proximity:
         if self.band is not None and self.band >= self.range:
-            raise ValueError(
-                f"band: expected ε' < ε = {self.range}, got {self.band}"
-            )
+            raise ValueError(f"band: expected ε' < ε = {self.range}, got {self.band}")
         return self
 
     @property
@@ -193,7 +190,9 @@ class Control(Model):
         kinds = [ix.kind for ix in self.interactions]
         for kind in ("repulsion", "proximity"):
             if kinds.count(kind) > 1:
-                raise ValueError(f"interactions: expected at most one {kind}, got {kinds.count(kind)}")
+                raise ValueError(
+                    f"interactions: expected at most one {kind}, got {kinds.count(kind)}"
+                )
         return self
 
 
@@ -301,7 +300,9 @@ class Robots(Model):
             ("elasticity", None, 1.0),
         ):
             v = getattr(self, key)
-            lo, hi = (v, v) if isinstance(v, float | int) else (v.mean - v.spread, v.mean + v.spread)
+            lo, hi = (
+                (v, v) if isinstance(v, float | int) else (v.mean - v.spread, v.mean + v.spread)
+            )
             if low is not None and not lo > low:
                 raise ValueError(f"{key}: expected values > {low}, got {_show(v)}")
             if key == "friction" and lo < 0:
@@ -310,7 +311,8 @@ class Robots(Model):
                 raise ValueError(f"{key}: expected values in [0, 1], got {_show(v)}")
         if self.start.kind == "positions" and len(self.start.xy) != self.count:
             raise ValueError(
-                f"start.xy: expected {self.count} positions (robots.count), got {len(self.start.xy)}"
+                f"start.xy: expected {self.count} positions (robots.count), "
+                f"got {len(self.start.xy)}"
             )
         return self
 

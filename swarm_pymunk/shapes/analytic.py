@@ -18,7 +18,7 @@ _R_FLOOR = 1e-12  # below this distance from the centre a polar field's gradient
 
 @njit(cache=True)
 def _star_field(q, cx, cy, r0, amp, lobes, cos_ph, sin_ph):  # noqa: ANN001, ANN202 - numba
-    """s and ∇s of the polar star, one pass per robot (compiled: the tick's hot path).
+    """S and ∇s of the polar star, one pass per robot (compiled: the tick's hot path).
 
     cos(kθ + θ0) and sin(kθ + θ0) come from the k-th power of the unit vector, so there is no
     trigonometry per robot.
@@ -57,7 +57,9 @@ def _to_local(q: np.ndarray, center: np.ndarray, angle: float) -> np.ndarray:
 def _to_world(g_local: np.ndarray, angle: float) -> np.ndarray:
     """Rotate local vectors (N, 2) back to the world frame."""
     c, s = math.cos(angle), math.sin(angle)
-    return np.column_stack([c * g_local[:, 0] - s * g_local[:, 1], s * g_local[:, 0] + c * g_local[:, 1]])
+    return np.column_stack(
+        [c * g_local[:, 0] - s * g_local[:, 1], s * g_local[:, 0] + c * g_local[:, 1]]
+    )
 
 
 def _rotated_box(center: np.ndarray, hx: float, hy: float, angle: float) -> Bounds:
@@ -136,7 +138,12 @@ class Superellipse(Shape):
         if exponent < 2.0:
             raise ValueError(f"superellipse exponent must be >= 2 (smooth), got {exponent}")
         self.center = np.asarray(center, dtype=float)
-        self.a, self.b, self.exponent, self.angle = float(a), float(b), float(exponent), float(angle)
+        self.a, self.b, self.exponent, self.angle = (
+            float(a),
+            float(b),
+            float(exponent),
+            float(angle),
+        )
 
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Return s (N,) and ∇s (N, 2)."""
@@ -190,8 +197,14 @@ class Star(Shape):
         """Return s (N,) and ∇s (N, 2); ∇s is 0 at the centre, where s is not differentiable."""
         q = np.ascontiguousarray(q, dtype=float)
         return _star_field(
-            q, self.center[0], self.center[1], self.radius, self.amplitude, self.lobes,
-            math.cos(self.phase), math.sin(self.phase),
+            q,
+            self.center[0],
+            self.center[1],
+            self.radius,
+            self.amplitude,
+            self.lobes,
+            math.cos(self.phase),
+            math.sin(self.phase),
         )
 
     @property

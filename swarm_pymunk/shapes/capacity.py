@@ -205,7 +205,10 @@ def assess(
     kappa = np.abs(implicit_curvature(shape, pts, h=min(1e-3 * size, 0.25 * step)))
     k = int(np.argmax(kappa))
     rho_min = 1.0 / kappa[k] if kappa[k] > 0 else math.inf
-    narrow, count = _narrow_passages(dense, delta) if delta is not None else ((), 0)
+    narrow, count = ((), 0)
+    if delta is not None:  # δ/8 resolves passages narrower than δ; at most 20 000 samples
+        coarse = max(delta / 8.0, length / 20000.0)
+        narrow, count = _narrow_passages([_resample(c, coarse) for c in curves], delta)
     return CapacityReport(
         delta=None if delta is None else float(delta),
         epsilon=float(epsilon) if epsilon else None,

@@ -228,8 +228,17 @@ def build_general(
     else:
         _cache.move_to_end(key)
     for message in getattr(shape, "build_warnings", []):
-        warnings.warn(f"{path}: {message}", ScenarioWarning, stacklevel=2)
+        warnings.warn(_with_path(path, message), ScenarioWarning, stacklevel=2)
     return shape
+
+
+def _sub_key(key: str, message: str) -> str:
+    """A part's warning relative to its union: 'shapes.0: ...' or 'shapes.0.shapes.1: ...'."""
+    return f"{key}.{message}" if message.startswith("shapes.") else f"{key}: {message}"
+
+
+def _with_path(path: str, message: str) -> str:
+    return f"{path}.{message}" if message.startswith("shapes.") else f"{path}: {message}"
 
 
 def _cache_key(spec: spec_types.ShapeBase, base: Path) -> str:
@@ -452,17 +461,16 @@ def _build_union(spec: spec_types.UnionShape, base: Path, path: str) -> Shape:
     from swarm_pymunk.shapes.build import build_shape
 
     parts: list[Shape] = []
+    notes: list[str] = []
     for i, part in enumerate(spec.shapes):
         if isinstance(part, spec_types.GeneralShapeBase | spec_types.UnionShape):
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # kept below, re-emitted with the union's path
                 built = build_general(part, base, path=f"{path}.shapes.{i}")
-            shape = normalized(built) if part.normalize else built
-            notes = [str(w.message) for w in caught]
+            notes += [_sub_key(f"shapes.{i}", m) for m in built.build_warnings]
+            parts.append(normalized(built) if part.normalize else built)
         else:
-            shape, notes = build_shape(part, base), []
-        parts.append(shape)
-        parts[-1]._notes = notes  # type: ignore[attr-defined]
+            parts.append(build_shape(part, base))
     for i, a in enumerate(parts):
         pts = np.concatenate(a.boundary(200))
         for j, b in enumerate(parts):
@@ -471,8 +479,7 @@ def _build_union(spec: spec_types.UnionShape, base: Path, path: str) -> Shape:
                     f"shapes.{i}", f"overlaps shapes.{j}: the parts of a union must be disjoint"
                 )
     union = UnionOfShapes(parts)
-    for p in parts:
-        union.build_warnings.extend(getattr(p, "_notes", []))
+    union.build_warnings.extend(notes)
     return union
 
 

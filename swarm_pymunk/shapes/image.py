@@ -9,6 +9,7 @@ Coordinates are pixel units, x to the right, y up (row 0 is the top of the image
 from __future__ import annotations
 
 import os
+import warnings
 
 import numpy as np
 
@@ -26,7 +27,10 @@ def read_grey(path: str) -> np.ndarray:
     if not os.path.isfile(path):
         raise ShapeInputError("path", f"image file not found: {path}")
     try:
-        img = np.asarray(iio.imread(path))
+        with warnings.catch_warnings():
+            # on an unreadable file imageio probes legacy plugins that warn of deprecation
+            warnings.simplefilter("ignore", DeprecationWarning)
+            img = np.asarray(iio.imread(path))
     except Exception as exc:  # noqa: BLE001 - imageio raises many types for bad files
         raise ShapeInputError("path", f"cannot read image {path}: {exc}") from None
     if img.dtype.kind in "ui":

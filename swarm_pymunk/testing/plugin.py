@@ -109,7 +109,9 @@ class ScenarioRunner:
         if p.is_absolute():
             tried = [p]
         else:
-            tried = [self.rootpath / p] + ([test_dir / p] if test_dir is not None else [])
+            tried = [self.rootpath / p]
+            if test_dir is not None and test_dir.resolve() != self.rootpath.resolve():
+                tried.append(test_dir / p)
         for cand in tried:
             if cand.is_file():
                 return cand.resolve()

@@ -1,5 +1,5 @@
 # swarm_pymunk formation golden, written by the formation_regression fixture.
-# Regenerate: pytest <this test file> --force-regen   (then review the diff)
+# Regenerate: pytest tests/test_regression_scenarios.py --force-regen   (then review the diff)
 format: 1
 scenario: image-mask
 seed: 11
@@ -9,43 +9,43 @@ status: completed
 robots: 20
 removed: []
 metrics:
-  boundary_error_max: 0.05475018089
-  boundary_error_mean: 0.01806536306
+  boundary_error_max: 0.05259758289
+  boundary_error_mean: 0.017857266
   contacts: 3
   contacts_robot_obstacle: 0
   contacts_robot_robot: 3
   converged_time: null
   edges_kept: null
-  energy_final: 0.02332461795
-  energy_increase_max: 0.03840671837
+  energy_final: 0.02278210567
+  energy_increase_max: 0.03875855809
   exploration_kicks: 0
   final_time: 10.0
   max_edge_length: null
-  min_separation: 0.5901758385
+  min_separation: 0.5912144635
   n_alive: 20
   on_boundary_fraction: 1.0
-  phi_S: 0.01058469894
+  phi_S: 0.0099324922
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.3629763664
+  spacing_cv: 0.3695988313
 positions:
-- [-7.531148, -0.379286]
-- [1.426037, -6.952323]
-- [-6.766779, 6.879847]
-- [-5.262887, -3.819852]
-- [8.203701, 1.920845]
-- [-6.598222, -2.129894]
-- [3.577176, -5.434465]
-- [-7.875163, 5.123869]
-- [6.88835, -1.621541]
-- [7.660926, 0.053245]
-- [6.403824, -2.430084]
-- [5.176859, -3.925549]
-- [-8.204547, 1.72145]
-- [-5.884808, 7.464724]
-- [4.458437, -4.602407]
-- [-1.17952, -7.086353]
-- [-7.453678, 6.038798]
-- [-2.363306, -6.279182]
-- [5.827057, -3.202569]
-- [-5.966364, -3.024313]
+- [-7.530781, -0.373246]
+- [1.427077, -6.933233]
+- [-6.757654, 6.886759]
+- [-5.251742, -3.835485]
+- [8.199262, 1.922631]
+- [-6.597547, -2.128589]
+- [3.584935, -5.428424]
+- [-7.882384, 5.126306]
+- [6.901071, -1.595316]
+- [7.658766, 0.0347]
+- [6.412603, -2.407033]
+- [5.194243, -3.917]
+- [-8.224933, 1.86439]
+- [-5.867936, 7.461519]
+- [4.488689, -4.5987]
+- [-1.194436, -7.067566]
+- [-7.439577, 6.032944]
+- [-2.36376, -6.278357]
+- [5.839561, -3.182739]
+- [-5.96666, -3.014703]
