@@ -143,6 +143,9 @@ def main(argv: list[str] | None = None) -> int:
     except ScenarioError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # before a run started, or outside one: nothing to keep
+        print("interrupted", file=sys.stderr)
+        return 1
 
 
 def _dispatch(args: argparse.Namespace) -> int:
@@ -241,7 +244,15 @@ def _run(args: argparse.Namespace) -> int:
 
     scenario = _load(args)
     out = Path(args.out) if args.out else Path("renders") / scenario.name
-    result = simulate(scenario, progress=not args.quiet)
+    _mark_running(scenario, out)
+    try:
+        result = simulate(scenario, progress=not args.quiet)
+    except KeyboardInterrupt:  # during setup, before the first step: nothing was recorded
+        (out / "manifest.json").write_text(
+            json.dumps({"status": "interrupted", "reason": "interrupted before the first step"})
+            + "\n"
+        )
+        raise
     result.save(out)
     written = _render(result, out, args.video, quiet=args.quiet)
     if not args.quiet:
@@ -262,6 +273,17 @@ def _run(args: argparse.Namespace) -> int:
         print(f"run {result.status}: {result.reason}", file=sys.stderr)
         return 1
     return 0
+
+
+def _mark_running(scenario: Any, out: Path) -> None:
+    """Write the resolved scenario and a 'running' manifest before the run starts."""
+    from swarm_pymunk.scenario import dump_scenario
+
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "scenario.yaml").write_text(dump_scenario(scenario))
+    (out / "manifest.json").write_text(
+        json.dumps({"status": "running", "name": scenario.name, "seed": scenario.seed}) + "\n"
+    )
 
 
 def _render(result: Any, out: Path, video: str | None, *, quiet: bool) -> list[Path]:

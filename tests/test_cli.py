@@ -111,7 +111,12 @@ def test_ctrl_c_keeps_what_was_recorded(tmp_path):
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(4.0)
+    manifest_path = out / "manifest.json"
+    deadline = time.time() + 60
+    while not manifest_path.exists() and time.time() < deadline:
+        time.sleep(0.1)
+    assert json.loads(manifest_path.read_text())["status"] == "running"
+    time.sleep(3.0)  # let it simulate (and record) for a while
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 1

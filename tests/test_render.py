@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import imageio.v2 as iio2
 import imageio.v3 as iio
 import numpy as np
@@ -238,3 +241,18 @@ def test_parse_size():
     assert parse_size(None) is None
     with pytest.raises(ValueError, match="WIDTHxHEIGHT"):
         parse_size("big")
+
+
+def test_rendering_a_saved_result_never_imports_pymunk(small_result, tmp_path):
+    run = small_result.save(tmp_path / "run")
+    code = (
+        "import sys\n"
+        "from swarm_pymunk import Result\n"
+        "from swarm_pymunk.render import FrameRenderer, render_final\n"
+        f"r = Result.load({str(run)!r})\n"
+        "FrameRenderer(r, size=(80, 60)).render(5)\n"
+        f"render_final(r, {str(tmp_path / 'f.png')!r})\n"
+        "print('pymunk' in sys.modules, 'matplotlib.pyplot' in sys.modules)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]

@@ -1,8 +1,9 @@
 """Video frames from a Result: robots, trails, edges, sensing rings, boundary and HUD.
 
 The fixed layers (background, heat map, obstacles, arena, boundary) come from
-`static_layer`, once per target; everything that moves is rasterised with numpy
-(`raster.Canvas`) into a reused (height, width, 3) uint8 buffer.
+`static_layer`, once per target; trails are exact sliding-window sums (`trails.Trails`);
+everything else that moves is rasterised with numpy (`raster.Canvas`) into one reused
+RGBX buffer per renderer.
 """
 
 from __future__ import annotations
