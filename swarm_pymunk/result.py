@@ -29,7 +29,8 @@ class Result:
         times: (T,) float64, s, of the saved frames.
         positions: (T, N, 2) float64, m, y up; NaN for robots removed by an event.
         velocities: (T, N, 2) float32, m/s; NaN for removed robots.
-        forces: (T, N, 2) float32, N: the actuator force applied after that frame's tick.
+        forces: (T, N, 2) float32, N: the actuator force applied after that frame's tick; (0, N, 2)
+            unless `record.forces` is on.
         alive: (T, N) bool: robot still in the world.
         edges: (E, 2) int64: the static proximity graph G_d (start-order indices); may be empty.
         series: per-frame metrics, name -> (T,) float64.

@@ -188,7 +188,7 @@ class _Loop:
         n_frames = -(-self.n_steps // self.rec) + 1
         self.pos = np.full((n_frames, n, 2), np.nan)
         self.vel = np.full((n_frames, n, 2), np.nan, dtype=np.float32)
-        self.frc = np.zeros((n_frames, n, 2), dtype=np.float32)
+        self.frc = np.zeros((n_frames if scenario.record.forces else 0, n, 2), dtype=np.float32)
         self.alv = np.zeros((n_frames, n), dtype=bool)
         self.tms = np.zeros(n_frames)
         self.ser = {k: np.full(n_frames, np.nan) for k in SERIES}
@@ -365,7 +365,8 @@ class _Loop:
         self.tms[f] = self.t
         self.pos[f][alive] = q[alive]
         self.vel[f][alive] = self.v[alive]
-        self.frc[f] = self.force
+        if len(self.frc):
+            self.frc[f] = self.force
         self.alv[f] = alive
         qa, va = q[alive], self.v[alive]
         last, self.last = self.last, None
@@ -420,13 +421,13 @@ class _Loop:
             self.log.append({"t": self.t, "kind": "blow_up", "reason": reason})
         return Result(
             scenario=self.sc,
-            times=times.copy(),
-            positions=pos.copy(),
-            velocities=self.vel[:f].copy(),
-            forces=self.frc[:f].copy(),
-            alive=alive.copy(),
+            times=times,  # views of the recording buffers: no second copy of a long run
+            positions=pos,
+            velocities=self.vel[:f],
+            forces=self.frc[:f],
+            alive=alive,
             edges=self.st.edges,
-            series={k: v.copy() for k, v in series.items()},
+            series=series,
             metrics=metrics,
             status=status,
             reason=reason,

@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 import yaml
 
-# In-process inner sessions restore sys.modules afterwards; C extensions imported there for
-# the first time (numpy.fft via scipy) cannot be imported again. Import them here, once.
+# pytester restores sys.modules after each test that uses it; some extension modules
+# (numpy.fft via scipy, numba's parts) cannot be imported twice in one process. Import the
+# engine here, once, so that inner sessions find it already loaded.
 import swarm_pymunk.sim  # noqa: F401
 
 pytest_plugins = ["pytester"]
@@ -285,28 +286,40 @@ def test_compare_golden_metric_rules():
 # ---------------------------------------------------------------- run_scenario
 
 
-def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
-    """A real (tiny) simulation through run_scenario, in a subprocess like a user's pytest.
+TINY = {
+    "name": "tiny",
+    "duration": 1.0,
+    "robots": {
+        "count": 3,
+        "start": {"kind": "positions", "xy": [[0.0, 0.0], [2.5, 0.0], [0.0, 2.5]]},
+    },
+    "shape": {"kind": "circle", "center": [0.0, 0.0], "radius": 3.0},
+    "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
+}
 
-    The golden of `test_golden` is written here, in this process: the subprocess's run
-    must reproduce it (same scenario and seed, bit for bit on one machine).
+
+@pytest.fixture(scope="module")
+def tiny_run():
+    """TINY simulated in this process.
+
+    Module scope on purpose: pytester drops the modules first imported during a test that
+    uses it, and numba's lazily imported parts cannot be imported twice in one process.
     """
     from swarm_pymunk import load_scenario, simulate
+
+    return simulate(load_scenario(TINY))
+
+
+def test_run_scenario_simulates_once_and_checks_a_real_run(pytester, tiny_run):
+    """A real (tiny) simulation through run_scenario, in a subprocess like a user's pytest.
+
+    The golden of `test_golden` is written from this process's run: the subprocess's run
+    must reproduce it (same scenario and seed, bit for bit on one machine).
+    """
     from swarm_pymunk.testing import dump_golden, formation_record
 
-    scenario = {
-        "name": "tiny",
-        "duration": 1.0,
-        "robots": {
-            "count": 3,
-            "start": {"kind": "positions", "xy": [[0.0, 0.0], [2.5, 0.0], [0.0, 2.5]]},
-        },
-        "shape": {"kind": "circle", "center": [0.0, 0.0], "radius": 3.0},
-        "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
-    }
-    (pytester.path / "tiny.yaml").write_text(yaml.safe_dump(scenario))
-    here = simulate(load_scenario(scenario))
-    dump_golden(pytester.path / "test_real" / "test_golden.yml", formation_record(here))
+    (pytester.path / "tiny.yaml").write_text(yaml.safe_dump(TINY))
+    dump_golden(pytester.path / "test_real" / "test_golden.yml", formation_record(tiny_run))
     pytester.makepyfile(
         test_real=textwrap.dedent(
             """
@@ -338,4 +351,4 @@ def test_run_scenario_simulates_once_and_checks_a_real_run(pytester):
     written = yaml.safe_load((pytester.path / "test_real" / "test_new_golden.yml").read_text())
     assert written["scenario"] == "tiny" and written["robots"] == 3
     assert written["duration"] == 1.0 and written["final_time"] == pytest.approx(1.0)
-    assert written["positions"] == formation_record(here)["positions"]
+    assert written["positions"] == formation_record(tiny_run)["positions"]

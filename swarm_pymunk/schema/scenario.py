@@ -437,6 +437,11 @@ class Record(Model):
     """What is saved."""
 
     every: PositiveFloat = Field(0.1, description="Seconds between saved frames.")
+    forces: bool = Field(
+        False,
+        description="Also save the actuator force of every frame (float32, N); off by default "
+        "to halve what long runs of large swarms keep in memory.",
+    )
 
 
 class Metrics(Model):
