@@ -28,7 +28,8 @@ class Result:
         scenario: the resolved scenario that ran.
         times: (T,) float64, s, of the saved frames.
         positions: (T, N, 2) float64, m, y up; NaN for robots removed by an event.
-        velocities: (T, N, 2) float32, m/s; NaN for removed robots.
+        velocities: (T, N, 2) float32, m/s; NaN for removed robots; (0, N, 2) when
+            `record.velocities` is off.
         forces: (T, N, 2) float32, N: the actuator force applied after that frame's tick; (0, N, 2)
             unless `record.forces` is on.
         alive: (T, N) bool: robot still in the world.

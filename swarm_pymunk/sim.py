@@ -187,7 +187,9 @@ class _Loop:
         self.rec = scenario.record_stride
         n_frames = -(-self.n_steps // self.rec) + 1
         self.pos = np.full((n_frames, n, 2), np.nan)
-        self.vel = np.full((n_frames, n, 2), np.nan, dtype=np.float32)
+        self.vel = np.full(
+            (n_frames if scenario.record.velocities else 0, n, 2), np.nan, dtype=np.float32
+        )
         self.frc = np.zeros((n_frames if scenario.record.forces else 0, n, 2), dtype=np.float32)
         self.alv = np.zeros((n_frames, n), dtype=bool)
         self.tms = np.zeros(n_frames)
@@ -364,7 +366,8 @@ class _Loop:
         q = self.q
         self.tms[f] = self.t
         self.pos[f][alive] = q[alive]
-        self.vel[f][alive] = self.v[alive]
+        if len(self.vel):
+            self.vel[f][alive] = self.v[alive]
         if len(self.frc):
             self.frc[f] = self.force
         self.alv[f] = alive

@@ -437,6 +437,11 @@ class Record(Model):
     """What is saved."""
 
     every: PositiveFloat = Field(0.1, description="Seconds between saved frames.")
+    velocities: bool = Field(
+        True,
+        description="Save every robot's velocity per frame (float32, m/s); the per-frame "
+        "max_speed series is kept either way.",
+    )
     forces: bool = Field(
         False,
         description="Also save the actuator force of every frame (float32, N); off by default "

@@ -1,7 +1,8 @@
 """pytest plugin: run scenarios once per session and check final formations against goldens.
 
 Loaded through the `pytest11` entry point `swarm_pymunk` when the package is installed
-(or explicitly: `pytest -p swarm_pymunk.testing.plugin` when it is not). Fixtures:
+(or explicitly: `pytest -p swarm_pymunk.testing.plugin` when it is not; not both, since
+pluggy refuses one module registered under two names). Fixtures:
 
 * `run_scenario(path_or_dict, overrides=None) -> Result`: simulate, cached for the session
   per identical (scenario, overrides).
