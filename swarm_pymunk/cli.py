@@ -244,9 +244,20 @@ def _run(args: argparse.Namespace) -> int:
 
     scenario = _load(args)
     out = Path(args.out) if args.out else Path("renders") / scenario.name
+    from swarm_pymunk.checks import assumption_report
+
+    for problem in assumption_report(scenario)[1]:  # the paper's §4.1 assumptions, before the run
+        print(f"warning: {problem}", file=sys.stderr)
+    created = not out.exists()
     _mark_running(scenario, out)
     try:
         result = simulate(scenario, progress=not args.quiet)
+    except ScenarioError:  # an infeasible start: nothing ran, leave nothing behind
+        if created:
+            import shutil
+
+            shutil.rmtree(out, ignore_errors=True)
+        raise
     except KeyboardInterrupt:  # during setup, before the first step: nothing was recorded
         (out / "manifest.json").write_text(
             json.dumps({"status": "interrupted", "reason": "interrupted before the first step"})

@@ -50,7 +50,8 @@ def test_repulsion_force_is_minus_gradient_of_potential(cutoff, r, angle):
         gp = law.potential(np.array([np.linalg.norm(qi + e - qj)]))[0]
         gm = law.potential(np.array([np.linalg.norm(qi - e - qj)]))[0]
         grad.append((gp - gm) / (2 * h))
-    np.testing.assert_allclose(u[0], -np.array(grad), rtol=1e-5, atol=1e-8)
+    scale = max(1.0, float(np.linalg.norm(grad)))
+    np.testing.assert_allclose(u[0], -np.array(grad), rtol=1e-5, atol=1e-8 * scale)
     np.testing.assert_allclose(u[0], -u[1], rtol=1e-12, atol=1e-12)  # ∇_i g = −∇_j g
     assert np.dot(u[0], qi - qj) > -1e-12  # pushes i away from j
 
@@ -76,7 +77,10 @@ def test_proximity_force_is_minus_gradient_of_potential(cutoff, r, angle):
         gp = law.potential(np.array([np.linalg.norm(qi + e - qj)]))[0]
         gm = law.potential(np.array([np.linalg.norm(qi - e - qj)]))[0]
         grad.append((gp - gm) / (2 * h))
-    np.testing.assert_allclose(u[0], -np.array(grad), rtol=1e-5, atol=1e-7)
+    # central differences of a steep barrier: the error scales with the force, so compare
+    # components relative to the force's norm
+    scale = max(1.0, float(np.linalg.norm(grad)))
+    np.testing.assert_allclose(u[0], -np.array(grad), rtol=1e-5, atol=1e-8 * scale)
     assert np.dot(u[0], qj - qi) > 0  # pulls i toward j
 
 

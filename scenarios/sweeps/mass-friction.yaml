@@ -9,7 +9,7 @@ parameters:
   robots.friction: {linspace: [0, 1.5, 4]}   # 0, 0.5, 1, 1.5
 overrides:
   robots.nominal_mass: 1.0                   # what the controller assumes, kg
-duration: 30                                 # s (the paper runs 300 s)
+duration: 30                                 # s (the scenario file runs 120 s)
 seeds: 1                                     # explicit start, no noise: seeds would repeat runs
 success:                                     # a formation, not full convergence, in 30 s
   on_boundary_fraction: {min: 0.65}          # >= 65 % of robots within metrics.tolerance

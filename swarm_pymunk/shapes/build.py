@@ -9,13 +9,18 @@ from swarm_pymunk.shapes.analytic import Circle, Ellipse, Star, Superellipse
 from swarm_pymunk.shapes.base import Shape, normalized
 
 
-def build_shape(spec: spec_types.ShapeBase, base_dir: str | Path | None = None) -> Shape:
-    """Build the field described by `spec`; relative file paths resolve against `base_dir`."""
-    shape = _build_raw(spec, Path(base_dir) if base_dir is not None else Path.cwd())
+def build_shape(
+    spec: spec_types.ShapeBase, base_dir: str | Path | None = None, *, path: str = "shape"
+) -> Shape:
+    """Build the field described by `spec`; relative file paths resolve against `base_dir`.
+
+    `path` is the spec's key path in the scenario, for error messages (`schedule.2.shape`).
+    """
+    shape = _build_raw(spec, Path(base_dir) if base_dir is not None else Path.cwd(), path)
     return normalized(shape) if spec.normalize else shape
 
 
-def _build_raw(spec: spec_types.ShapeBase, base_dir: Path) -> Shape:
+def _build_raw(spec: spec_types.ShapeBase, base_dir: Path, path: str) -> Shape:
     match spec:
         case spec_types.CircleShape():
             return Circle(spec.center, spec.radius)
@@ -27,7 +32,7 @@ def _build_raw(spec: spec_types.ShapeBase, base_dir: Path) -> Shape:
             return Star(spec.center, spec.radius, spec.amplitude, spec.lobes, spec.phase)
     from swarm_pymunk.shapes.general import build_general
 
-    return build_general(spec, base_dir)
+    return build_general(spec, base_dir, path=path)
 
 
 def scenario_shapes(scenario) -> list[Shape]:  # noqa: ANN001 - Scenario, kept import-free
@@ -35,5 +40,7 @@ def scenario_shapes(scenario) -> list[Shape]:  # noqa: ANN001 - Scenario, kept i
 
     File paths inside shapes are absolute once the scenario is loaded.
     """
-    specs = [scenario.shape] + [entry.shape for entry in scenario.schedule]
-    return [build_shape(spec) for spec in specs]
+    shapes = [build_shape(scenario.shape)]
+    for k, entry in enumerate(scenario.schedule):
+        shapes.append(build_shape(entry.shape, path=f"schedule.{k}.shape"))
+    return shapes
