@@ -72,6 +72,28 @@ def _startup() -> float:
     return wall
 
 
+def _burn(n: int) -> float:
+    t0 = time.perf_counter()
+    x = 0
+    for i in range(n):
+        x += i
+    return time.perf_counter() - t0
+
+
+def _machine_parallelism(n: int = 5_000_000) -> float:
+    """How many CPUs' worth two busy processes get right now (2.0 on an idle 2-core machine)."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        list(pool.map(_burn, [1000, 1000]))  # start both workers first
+        solo = pool.submit(_burn, n).result()
+        t0 = time.perf_counter()
+        list(pool.map(_burn, [n, n]))
+        both = time.perf_counter() - t0
+    return 2 * solo / both
+
+
 def _timed(path: Path, out: Path, **kw: object) -> tuple[float, list[dict]]:
     t0 = time.perf_counter()
     summary = run_sweep(path, out=out, quiet=True, **kw)
@@ -94,6 +116,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
 
     load0 = os.getloadavg()
+    par0 = _machine_parallelism()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         path = _shortened(Path(args.sweep), args.duration or None, tmp)
@@ -106,6 +129,7 @@ def main(argv: list[str] | None = None) -> int:
         w2, _ = _timed(path, tmp / "w2", workers=2)
         wl, _ = _timed(path, tmp / "dask", workers=2, scheduler="local")
     load1 = os.getloadavg()
+    par1 = _machine_parallelism()
 
     in_worker = sum(r["task_time"] - r["wall_time"] for r in rows) / n
     # The median leaves out each worker's first run, which also loads the compiled kernels.
@@ -139,6 +163,8 @@ def main(argv: list[str] | None = None) -> int:
         "loadavg_before": load0,
         "loadavg_after": load1,
         "cpus": os.cpu_count(),
+        "machine_parallelism_before": par0,
+        "machine_parallelism_after": par1,
     }
     print(
         f"{n} runs of {args.duration} s simulated from {args.sweep} ({os.cpu_count()} CPUs; "

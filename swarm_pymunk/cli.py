@@ -248,15 +248,18 @@ def _run(args: argparse.Namespace) -> int:
 
     for problem in assumption_report(scenario)[1]:  # the paper's §4.1 assumptions, before the run
         print(f"warning: {problem}", file=sys.stderr)
-    created = not out.exists()
+    created = out  # the topmost directory this run creates, removed again if nothing runs
+    while not created.parent.exists():
+        created = created.parent
+    created = None if out.exists() else created
     _mark_running(scenario, out)
     try:
         result = simulate(scenario, progress=not args.quiet)
     except ScenarioError:  # an infeasible start: nothing ran, leave nothing behind
-        if created:
+        if created is not None:
             import shutil
 
-            shutil.rmtree(out, ignore_errors=True)
+            shutil.rmtree(created, ignore_errors=True)
         raise
     except KeyboardInterrupt:  # during setup, before the first step: nothing was recorded
         (out / "manifest.json").write_text(

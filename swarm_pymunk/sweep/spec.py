@@ -1,13 +1,19 @@
 """The sweep file: which scenario, which parameters, how many seeds, what counts as success.
 
     base: ../paper/fig4e-star-both.yaml        # relative to this file
-    parameters:
+    parameters:                                # gridded: the runs are the Cartesian product
       robots.mass: [0.25, 1.0, 4.0]            # a list,
       robots.friction: {linspace: [0, 1.5, 4]}  # or numpy-style linspace / logspace (decades)
-    seeds: 3                                   # seeds 0, 1, 2 (or a list)
+    sample: {method: latin, n: 8, ranges: {sensing.noise_std: [0, 0.2]}}  # crossed with the grid
+    overrides: {robots.nominal_mass: 1.0}      # fixed for every run
+    seeds: 3                                   # seeds 0, 1, 2 (or a list); outermost loop
     duration: 10
     success: {boundary_error_max: {max: 0.2}, min_separation: {min: 0.5}}
+    invalid: record                            # error | record | skip rejected combinations
+    keep: metrics                              # or trajectories
+    videos: worst                              # none | best | worst | all
 
+`control.substeps: [1, 2, 4]` is a sweep-only key: control.period = substeps × physics.dt.
 Every block is a frozen pydantic model with unknown keys rejected; errors are one-line
 `SweepError`s (a `ScenarioError`) naming the key path and the file's line.
 """
