@@ -2,28 +2,31 @@
 
     python benchmarks/bench_sweep.py [SWEEP.yaml] [--duration S] [--json out.json]
 
-Runs one sweep file (default scenarios/sweeps/damping-gain.yaml, shortened to --duration
-simulated seconds) four ways:
+On one sweep file (default scenarios/sweeps/mass-friction.yaml; --duration overrides its
+simulated seconds) with its seeds set to 1 (sweep A, N runs) and to 2 (sweep B, 2N runs):
 
-* bare: every run's `simulate(load_scenario(...))` back to back in this process (the floor);
-* the runner with 1 and 2 local worker processes;
-* the runner through a 2-worker dask LocalCluster on loopback.
+* bare: A's runs as `simulate(load_scenario(...))` back to back in this process (the floor);
+* the runner with 1 worker on A and on B: the difference is N runs' worth of runner time with
+  every fixed cost (pool start-up, first-run kernel loading, summary figures) cancelled, so
+  (T1(B) - T1(A)) / N against bare / N is the per-run overhead;
+* the runner with 2 local workers, and through a 2-worker dask LocalCluster, on B.
 
-and reports runs per minute, the speed-up of 2 workers over 1, and the runner's overhead
-against the bare run time: in total (pool start-up, expansion, table and summary included)
-and per run once the fixed start-up cost is taken out. Take the numbers on an idle machine;
-the load average is printed before and after.
+Runs per minute are whole-sweep figures (fixed costs included). The machine's own
+parallelism is measured before and after (two busy processes: 2.0 CPUs on an idle 2-core
+machine), since a shared machine caps any speed-up.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import os
 import statistics
 import sys
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import yaml
@@ -32,44 +35,33 @@ from swarm_pymunk import load_scenario, simulate
 from swarm_pymunk.sweep import expand, load_sweep, run_sweep
 
 
-def _shortened(src: Path, duration: float | None, tmp: Path) -> Path:
+def _variant(src: Path, duration: float | None, seeds: int, tmp: Path) -> Path:
     spec = load_sweep(src)  # base becomes absolute, so the copy runs from anywhere
     data = spec.model_dump(mode="json", exclude_defaults=True)
     if duration is not None:
         data["duration"] = duration
-    data["videos"] = "none"
-    data["keep"] = "metrics"
-    out = tmp / src.name
+    data.update(seeds=seeds, videos="none", keep="metrics")
+    out = tmp / f"{src.stem}-seeds{seeds}.yaml"
     out.write_text(yaml.safe_dump(data, sort_keys=False))
     return out
 
 
 def _bare(path: Path) -> tuple[float, int]:
     runs = [r for r in expand(path) if not r.invalid]
+    simulate(load_scenario(yaml.safe_load(runs[0].scenario_yaml)))  # load compiled kernels
     t0 = time.perf_counter()
     for r in runs:
         simulate(load_scenario(yaml.safe_load(r.scenario_yaml)))
     return time.perf_counter() - t0, len(runs)
 
 
-def _warm() -> float:
-    """What a fresh worker pays before its first run: importing the simulator."""
+def _timed(path: Path, out: Path, **kw: object) -> tuple[float, list[dict]]:
     t0 = time.perf_counter()
-    import swarm_pymunk.sim  # noqa: F401
-
-    return time.perf_counter() - t0
-
-
-def _startup() -> float:
-    """Seconds for a fresh 1-process pool to start and import the simulator."""
-    from swarm_pymunk.sweep.executors import open_executor
-
-    t0 = time.perf_counter()
-    handle = open_executor(1)
-    handle.executor.submit(_warm).result()
+    summary = run_sweep(path, out=out, quiet=True, **kw)
     wall = time.perf_counter() - t0
-    handle.close()
-    return wall
+    if not (summary.complete and summary.ran == summary.total):
+        raise RuntimeError("the benchmark sweep did not run fully")
+    return wall, summary.rows
 
 
 def _burn(n: int) -> float:
@@ -82,9 +74,6 @@ def _burn(n: int) -> float:
 
 def _machine_parallelism(n: int = 5_000_000) -> float:
     """How many CPUs' worth two busy processes get right now (2.0 on an idle 2-core machine)."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
     with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
         list(pool.map(_burn, [1000, 1000]))  # start both workers first
         solo = pool.submit(_burn, n).result()
@@ -94,97 +83,83 @@ def _machine_parallelism(n: int = 5_000_000) -> float:
     return 2 * solo / both
 
 
-def _timed(path: Path, out: Path, **kw: object) -> tuple[float, list[dict]]:
-    t0 = time.perf_counter()
-    summary = run_sweep(path, out=out, quiet=True, **kw)
-    wall = time.perf_counter() - t0
-    assert summary.complete and summary.ran == summary.total, (
-        "the benchmark sweep did not run fully"
-    )
-    return wall, summary.rows
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    ap.add_argument("sweep", nargs="?", default="scenarios/sweeps/damping-gain.yaml")
-    ap.add_argument(
-        "--duration", type=float, default=10.0, help="simulated s per run (0: the file's)"
-    )
+    ap.add_argument("sweep", nargs="?", default="scenarios/sweeps/mass-friction.yaml")
+    ap.add_argument("--duration", type=float, help="simulated s per run (default: the file's)")
     ap.add_argument("--json", help="also write the figures to this JSON file")
     args = ap.parse_args(argv)
 
-    load0 = os.getloadavg()
-    par0 = _machine_parallelism()
+    load0, par0 = os.getloadavg(), _machine_parallelism()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        path = _shortened(Path(args.sweep), args.duration or None, tmp)
-        bare, n = _bare(path)
-        w1, rows = _timed(path, tmp / "w1", workers=1)
-        t0 = time.perf_counter()
-        run_sweep(path, out=tmp / "w1", quiet=True)  # everything done: expansion + table + summary
-        fixed_parent = time.perf_counter() - t0
-        startup = _startup()
-        w2, _ = _timed(path, tmp / "w2", workers=2)
-        wl, _ = _timed(path, tmp / "dask", workers=2, scheduler="local")
-    load1 = os.getloadavg()
-    par1 = _machine_parallelism()
+        a = _variant(Path(args.sweep), args.duration, 1, tmp)
+        b = _variant(Path(args.sweep), args.duration, 2, tmp)
+        bare, n = _bare(a)
+        t1a, _ = _timed(a, tmp / "w1a", workers=1)
+        t1b, rows = _timed(b, tmp / "w1b", workers=1)
+        t2b, _ = _timed(b, tmp / "w2b", workers=2)
+        tlb, _ = _timed(b, tmp / "dask", workers=2, scheduler="local")
+    load1, par1 = os.getloadavg(), _machine_parallelism()
 
-    in_worker = sum(r["task_time"] - r["wall_time"] for r in rows) / n
-    # The median leaves out each worker's first run, which also loads the compiled kernels.
-    in_worker_median = statistics.median(r["task_time"] - r["wall_time"] for r in rows)
-    sim_median = statistics.median(r["wall_time"] for r in rows)
-    sim_inside = sum(r["wall_time"] for r in rows)
-    per_run = max(w1 - fixed_parent - startup - bare, 0.0) / n
+    per_run = (t1b - t1a) / n  # runner time per run, fixed costs cancelled
+    bare_run = bare / n
+    in_worker = statistics.median(r["task_time"] - r["wall_time"] for r in rows)
     fig = {
         "sweep": str(args.sweep),
         "duration": args.duration,
-        "runs": n,
+        "runs_a": n,
+        "runs_b": 2 * n,
         "bare_s": bare,
+        "bare_run_s": bare_run,
         "bare_runs_per_min": 60 * n / bare,
-        "workers1_s": w1,
-        "workers1_runs_per_min": 60 * n / w1,
-        "workers2_s": w2,
-        "workers2_runs_per_min": 60 * n / w2,
-        "localcluster2_s": wl,
-        "localcluster2_runs_per_min": 60 * n / wl,
-        "speedup_2_over_1": w1 / w2,
-        "speedup_localcluster_over_1": w1 / wl,
-        "overhead_total": w1 / bare - 1,
-        "fixed_parent_s": fixed_parent,
-        "pool_startup_s": startup,
-        "overhead_per_run_s": per_run,
-        "overhead_per_run_frac": per_run / (bare / n),
-        "in_worker_overhead_per_run_s": in_worker,
-        "in_worker_overhead_median_s": in_worker_median,
-        "in_worker_overhead_median_frac": in_worker_median / sim_median,
-        "simulate_wall_in_workers_s": sim_inside,
+        "workers1_a_s": t1a,
+        "workers1_b_s": t1b,
+        "workers1_runs_per_min": 60 * 2 * n / t1b,
+        "workers2_b_s": t2b,
+        "workers2_runs_per_min": 60 * 2 * n / t2b,
+        "localcluster2_b_s": tlb,
+        "localcluster2_runs_per_min": 60 * 2 * n / tlb,
+        "speedup_2_over_1": t1b / t2b,
+        "speedup_localcluster_over_1": t1b / tlb,
+        "runner_run_s": per_run,
+        "overhead_per_run_frac": per_run / bare_run - 1,
+        "fixed_s": t1a - n * per_run,
+        "in_worker_overhead_median_s": in_worker,
         "loadavg_before": load0,
         "loadavg_after": load1,
-        "cpus": os.cpu_count(),
         "machine_parallelism_before": par0,
         "machine_parallelism_after": par1,
+        "cpus": os.cpu_count(),
     }
     print(
-        f"{n} runs of {args.duration} s simulated from {args.sweep} ({os.cpu_count()} CPUs; "
-        f"load average {load0[0]:.2f} before, {load1[0]:.2f} after)"
+        f"{args.sweep}: A = {n} runs, B = {2 * n} runs, {args.duration or 'file'} s simulated "
+        f"each ({os.cpu_count()} CPUs; load average {load0[0]:.2f} before, {load1[0]:.2f} "
+        f"after; two busy processes got {par0:.2f} and {par1:.2f} CPUs)"
     )
-    print(f"  bare, in-process    {bare:7.1f} s  {fig['bare_runs_per_min']:7.1f} runs/min")
-    print(f"  runner, 1 worker    {w1:7.1f} s  {fig['workers1_runs_per_min']:7.1f} runs/min")
     print(
-        f"  runner, 2 workers   {w2:7.1f} s  {fig['workers2_runs_per_min']:7.1f} runs/min"
+        f"  bare, in-process     A {bare:6.1f} s  {fig['bare_runs_per_min']:6.1f} runs/min"
+        f"  ({bare_run * 1000:.0f} ms per run)"
+    )
+    print(
+        f"  runner, 1 worker     A {t1a:6.1f} s, B {t1b:6.1f} s  "
+        f"{fig['workers1_runs_per_min']:6.1f} runs/min on B"
+    )
+    print(
+        f"  runner, 2 workers    B {t2b:6.1f} s  {fig['workers2_runs_per_min']:6.1f} runs/min"
         f"  ({fig['speedup_2_over_1']:.2f}x of 1 worker)"
     )
     print(
-        f"  LocalCluster, 2     {wl:7.1f} s  {fig['localcluster2_runs_per_min']:7.1f} runs/min"
+        f"  LocalCluster, 2      B {tlb:6.1f} s  {fig['localcluster2_runs_per_min']:6.1f} runs/min"
         f"  ({fig['speedup_localcluster_over_1']:.2f}x of 1 worker)"
     )
     print(
-        f"  overhead vs bare: {fig['overhead_total']:+.1%} in total (fixed: parent "
-        f"{fixed_parent:.2f} s, pool start-up {startup:.2f} s), {per_run * 1000:.0f} ms = "
-        f"{fig['overhead_per_run_frac']:.1%} per run beyond that; in the worker "
-        f"{in_worker * 1000:.1f} ms per run around simulate"
+        f"  per run: runner {per_run * 1000:.0f} ms vs bare {bare_run * 1000:.0f} ms = "
+        f"{fig['overhead_per_run_frac']:+.1%} (fixed costs cancelled; they are "
+        f"{fig['fixed_s']:.1f} s per sweep); in the worker around simulate "
+        f"{in_worker * 1000:.1f} ms (median)"
     )
     if args.json:
         Path(args.json).write_text(json.dumps(fig, indent=2) + "\n")
