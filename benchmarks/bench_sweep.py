@@ -5,13 +5,14 @@
 On one sweep file (default scenarios/sweeps/mass-friction.yaml; --duration overrides its
 simulated seconds) with its seeds set to 1 (sweep A, N runs) and to 2 (sweep B, 2N runs):
 
-* bare: A's runs as `simulate(load_scenario(...))` back to back in this process (the floor);
+* bare: A's runs as `simulate(scenario)` calls back to back in this process (the floor);
 * the runner with 1 worker on A and on B: the difference is N runs' worth of runner time with
   every fixed cost (pool start-up, first-run kernel loading, summary figures) cancelled, so
   (T1(B) - T1(A)) / N against bare / N is the per-run overhead;
-* the runner with 2 local workers, and through a 2-worker dask LocalCluster, on B.
+* the runner with 2 local workers, and through a 2-worker dask LocalCluster, on A and B.
 
-Runs per minute are whole-sweep figures (fixed costs included). The machine's own
+Runs per minute are whole-sweep figures on B (fixed costs included); "B - A" speed-ups
+compare the extra N runs only (steady-state throughput). The machine's own
 parallelism is measured before and after (two busy processes: 2.0 CPUs on an idle 2-core
 machine), since a shared machine caps any speed-up.
 """
@@ -47,12 +48,17 @@ def _variant(src: Path, duration: float | None, seeds: int, tmp: Path) -> Path:
 
 
 def _bare(path: Path) -> tuple[float, int]:
-    runs = [r for r in expand(path) if not r.invalid]
-    simulate(load_scenario(yaml.safe_load(runs[0].scenario_yaml)))  # load compiled kernels
-    t0 = time.perf_counter()
-    for r in runs:
-        simulate(load_scenario(yaml.safe_load(r.scenario_yaml)))
-    return time.perf_counter() - t0, len(runs)
+    """Seconds inside `simulate` alone for every run of the sweep, back to back."""
+    scenarios = [
+        load_scenario(yaml.safe_load(r.scenario_yaml)) for r in expand(path) if not r.invalid
+    ]
+    simulate(scenarios[0])  # load the compiled kernels first
+    total = 0.0
+    for sc in scenarios:
+        t0 = time.perf_counter()
+        simulate(sc)
+        total += time.perf_counter() - t0
+    return total, len(scenarios)
 
 
 def _timed(path: Path, out: Path, **kw: object) -> tuple[float, list[dict]]:
@@ -100,8 +106,10 @@ def main(argv: list[str] | None = None) -> int:
         bare, n = _bare(a)
         t1a, _ = _timed(a, tmp / "w1a", workers=1)
         t1b, rows = _timed(b, tmp / "w1b", workers=1)
+        t2a, _ = _timed(a, tmp / "w2a", workers=2)
         t2b, _ = _timed(b, tmp / "w2b", workers=2)
-        tlb, _ = _timed(b, tmp / "dask", workers=2, scheduler="local")
+        tla, _ = _timed(a, tmp / "dask-a", workers=2, scheduler="local")
+        tlb, _ = _timed(b, tmp / "dask-b", workers=2, scheduler="local")
     load1, par1 = os.getloadavg(), _machine_parallelism()
 
     per_run = (t1b - t1a) / n  # runner time per run, fixed costs cancelled
@@ -124,6 +132,10 @@ def main(argv: list[str] | None = None) -> int:
         "localcluster2_runs_per_min": 60 * 2 * n / tlb,
         "speedup_2_over_1": t1b / t2b,
         "speedup_localcluster_over_1": t1b / tlb,
+        "workers2_a_s": t2a,
+        "localcluster2_a_s": tla,
+        "steady_speedup_2_over_1": (t1b - t1a) / (t2b - t2a),
+        "steady_speedup_localcluster_over_1": (t1b - t1a) / (tlb - tla),
         "runner_run_s": per_run,
         "overhead_per_run_frac": per_run / bare_run - 1,
         "fixed_s": t1a - n * per_run,
@@ -148,12 +160,15 @@ def main(argv: list[str] | None = None) -> int:
         f"{fig['workers1_runs_per_min']:6.1f} runs/min on B"
     )
     print(
-        f"  runner, 2 workers    B {t2b:6.1f} s  {fig['workers2_runs_per_min']:6.1f} runs/min"
-        f"  ({fig['speedup_2_over_1']:.2f}x of 1 worker)"
+        f"  runner, 2 workers    A {t2a:6.1f} s, B {t2b:6.1f} s  "
+        f"{fig['workers2_runs_per_min']:6.1f} runs/min on B ({fig['speedup_2_over_1']:.2f}x "
+        f"of 1 worker; {fig['steady_speedup_2_over_1']:.2f}x on B - A)"
     )
     print(
-        f"  LocalCluster, 2      B {tlb:6.1f} s  {fig['localcluster2_runs_per_min']:6.1f} runs/min"
-        f"  ({fig['speedup_localcluster_over_1']:.2f}x of 1 worker)"
+        f"  LocalCluster, 2      A {tla:6.1f} s, B {tlb:6.1f} s  "
+        f"{fig['localcluster2_runs_per_min']:6.1f} runs/min on B "
+        f"({fig['speedup_localcluster_over_1']:.2f}x of 1 worker; "
+        f"{fig['steady_speedup_localcluster_over_1']:.2f}x on B - A)"
     )
     print(
         f"  per run: runner {per_run * 1000:.0f} ms vs bare {bare_run * 1000:.0f} ms = "

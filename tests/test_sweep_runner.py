@@ -50,11 +50,11 @@ parameters:
   control.damping: [0.5, 1, 2]
   control.shape_gain: [0.5, 2]
 seeds: 2
-duration: 6
+duration: 15
 success: {boundary_error_max: {max: 0.2}}
 """
 N_RUNS = 3 * 2 * 2
-"""Runs of ~0.1-0.3 s each: long enough to kill the sweep half-way."""
+"""Runs of ~0.2 s each: long enough to kill the sweep half-way."""
 
 VOLATILE = {"wall_time", "task_time"}
 """Columns that legitimately differ between two executions of the same run."""

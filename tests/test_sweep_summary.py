@@ -65,7 +65,7 @@ def test_best_worst_and_summary_text(tmp_path: Path) -> None:
         videos={"r05": "(no video: missing)"},
     )
     md = path.read_text()
-    assert "7 of 8 runs finished (incomplete" in md and "5 succeeded (71%)" in md
+    assert "7 of 8 runs finished (incomplete" in md and "5 of 7 succeeded (71%)" in md
     assert "Status: completed 6, error 1." in md
     assert "| 0 | 3 | 100% | 0.2 [0.1, 0.3] |" in md  # a = 0: runs 0, 2, 4
     assert "| 1 | 4 | 50% | 0.3 [0.2, 0.4] (n=3) |" in md  # a = 1: runs 1, 3, 5 and the error

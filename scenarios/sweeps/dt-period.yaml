@@ -1,19 +1,19 @@
 # Time discretisation: the physics step dt crossed with the control period (the controller
-# senses and holds its force for a period, a multiple of dt), on the Fig. 4(e) star.
-# dt = 0.02 s with period 0.01 s is impossible; `invalid: record` keeps that cell in the table
-# as a row with status 'invalid' and the reason, and runs the other eight. To sweep only
-# valid pairs by design, sweep `control.substeps: [1, 2, 4]` (period = substeps × dt)
-# instead of control.period.
-# 3 × 3 = 9 cells (8 runs) of 20 s simulated; about a minute on 2 cores.
+# senses and holds its force for one period, a multiple of dt), on the Fig. 4(e) star.
+# dt = 0.02 s with period 0.01 s is impossible: `invalid: record` keeps that cell in the
+# table as a row with status 'invalid' and the reason, and runs the other eight. To sweep
+# only valid pairs by design, sweep `control.substeps: [1, 2, 4]` (period = substeps × dt)
+# instead of control.period. 3 × 3 = 9 cells (8 runs) of 60 s simulated; under a minute on
+# 2 cores.
 #   swarm-pymunk sweep scenarios/sweeps/dt-period.yaml --workers 2
 base: ../paper/fig4e-star-both.yaml
 parameters:
   physics.dt: [0.005, 0.01, 0.02]        # s
   control.period: [0.01, 0.02, 0.04]     # s
 invalid: record
-duration: 20
+duration: 60
 seeds: 1
 success:
-  on_boundary_fraction: {min: 0.65}
+  boundary_error_max: {max: 0.1}
   min_separation: {min: 0.6}
   edges_kept: {min: 1.0}

@@ -1,7 +1,8 @@
 # Robustness to model mismatch and contact: the robots' true mass (the controller still
-# assumes 1 kg, F = 1 kg · u, so a 4 kg robot feels a quarter of the commanded acceleration)
+# assumes 1 kg, F = 1 kg · u, so a 4 kg robot gets a quarter of the commanded acceleration)
 # crossed with robot-robot contact friction, on the Fig. 4(e) star (repulsion + proximity,
-# 40 robots). 5 × 4 = 20 runs of 30 s simulated; about a minute on 2 cores.
+# 40 robots; the nominal run has converged by t = 45 s). 5 × 4 = 20 runs of 60 s simulated,
+# well under a minute on 2 cores.
 #   swarm-pymunk sweep scenarios/sweeps/mass-friction.yaml --workers 2
 base: ../paper/fig4e-star-both.yaml
 parameters:
@@ -9,9 +10,9 @@ parameters:
   robots.friction: {linspace: [0, 1.5, 4]}   # 0, 0.5, 1, 1.5
 overrides:
   robots.nominal_mass: 1.0                   # what the controller assumes, kg
-duration: 30                                 # s (the scenario file runs 120 s)
-seeds: 1                                     # explicit start, no noise: seeds would repeat runs
-success:                                     # a formation, not full convergence, in 30 s
-  on_boundary_fraction: {min: 0.65}          # >= 65 % of robots within metrics.tolerance
+duration: 60                                 # s (the paper runs 300 s)
+seeds: 1                                     # explicit start, no noise: more seeds repeat runs
+success:
+  boundary_error_max: {max: 0.1}             # every robot within metrics.tolerance of ∂S
   min_separation: {min: 0.6}                 # bodies (radius 0.3 m) never overlapped
   edges_kept: {min: 1.0}                     # every G_d edge still shorter than ε

@@ -95,17 +95,19 @@ def _slug(key: str) -> str:
     return re.sub(r"[^A-Za-z0-9]+", "-", key).strip("-")
 
 
-def _figure(ncols: int, width: float, height: float) -> Any:
+def _figure(width: float, height: float, *, constrained: bool = True) -> Any:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(width, height), layout="constrained")
+    fig = Figure(figsize=(width, height), layout="constrained" if constrained else None)
     FigureCanvasAgg(fig)
     return fig
 
 
 def _parameter_figure(path: Path, key: str, groups: list[tuple[str, list[dict[str, Any]]]]) -> None:
-    fig = _figure(5, 15, 3)
+    # A fixed layout: the constrained solver doubles the cost of this, the largest figure.
+    fig = _figure(15, 3, constrained=False)
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.22, top=0.88, wspace=0.3)
     axes = fig.subplots(1, 1 + len(MAIN_METRICS))
     x = np.arange(len(groups))
     labels = [g for g, _ in groups]
@@ -118,6 +120,10 @@ def _parameter_figure(path: Path, key: str, groups: list[tuple[str, list[dict[st
         lo = med - np.array([s[1] for s in st])
         hi = np.array([s[2] for s in st]) - med
         ax.errorbar(x, med, yerr=[lo, hi], fmt="o-", capsize=3)
+        q1 = np.array([s[1] for s in st])
+        finite = q1[np.isfinite(q1)]
+        if len(finite) and finite.min() > 0 and np.nanmax(med + hi) / finite.min() > 100:
+            ax.set_yscale("log")  # blow-ups next to converged runs span decades
         ax.set_title(f"{metric} (median, IQR)", fontsize=9)
     for ax in axes:
         ax.set_xticks(x, labels, rotation=45 if len(groups) > 4 else 0, fontsize=8)
@@ -135,7 +141,7 @@ def _heatmap(path: Path, rows: list[dict[str, Any]], a: str, b: str) -> None:
             cell = [r for r in rs_b if r["run_id"] in ids]
             if cell:
                 rate[j, i] = _rate(cell)
-    fig = _figure(1, 1.2 + 0.8 * len(ga), 1.0 + 0.6 * len(gb))
+    fig = _figure(1.2 + 0.8 * len(ga), 1.0 + 0.6 * len(gb))
     ax = fig.subplots()
     im = ax.imshow(rate, origin="lower", vmin=0, vmax=1, cmap="viridis", aspect="auto")
     for j in range(len(gb)):
@@ -189,10 +195,17 @@ def write_summary(
     for r in rows:
         statuses[str(r.get("status"))] = statuses.get(str(r.get("status")), 0) + 1
     ok = sum(bool(r.get("success")) for r in rows)
+    # Combinations the scenario rejected never ran: they are listed, not counted in rates.
+    ran = [r for r in rows if r.get("status") != "invalid"]
     lines = [f"# Sweep {title}", ""]
     if n:
         incomplete = "" if n == total else " (incomplete: run the sweep again to resume)"
-        lines.append(f"{n} of {total} runs finished{incomplete}; {ok} succeeded ({ok / n:.0%}).")
+        invalid = f" ({n - len(ran)} invalid, not run)" if len(ran) < n else ""
+        rate = f" ({ok / len(ran):.0%})" if ran else ""
+        lines.append(
+            f"{n} of {total} runs finished{incomplete}; {ok} of {len(ran)} succeeded"
+            f"{rate}{invalid}."
+        )
         lines.append("Status: " + ", ".join(f"{k} {v}" for k, v in sorted(statuses.items())) + ".")
     else:
         lines.append(f"0 of {total} runs finished.")
@@ -204,7 +217,7 @@ def write_summary(
     ]
     figures: list[Path] = []
     for key in param_keys:
-        groups = group_rows(rows, key) if rows else []
+        groups = group_rows(ran, key) if ran else []
         if not groups:
             continue
         lines += [
@@ -221,12 +234,12 @@ def write_summary(
         _parameter_figure(png, key, groups)
         figures.append(png)
         lines += ["", f"![{key}]({png.name})", ""]
-    if len(param_keys) >= 2 and rows:
+    if len(param_keys) >= 2 and ran:
         lines += ["## Success rate by pairs of parameters", ""]
         for i, a in enumerate(param_keys):
             for b in param_keys[i + 1 :]:
                 png = out_dir / f"heatmap-{_slug(a)}--{_slug(b)}.png"
-                _heatmap(png, rows, a, b)
+                _heatmap(png, ran, a, b)
                 figures.append(png)
                 lines += [f"![{a} × {b}]({png.name})", ""]
     lines += ["## Best and worst runs", ""]
