@@ -243,7 +243,9 @@ def scenario_base_dir(path: str | os.PathLike[str] | None) -> Path:
 def dump_scenario(scenario: Scenario) -> str:
     """The fully resolved scenario as YAML (every default written out)."""
     data = scenario.model_dump(mode="json")
-    return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+    # libyaml's dumper when present: about 10x faster (sweeps dump every run), same text
+    dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+    return yaml.dump(data, Dumper=dumper, sort_keys=False, default_flow_style=None, width=100)
 
 
 def _dotted(path: tuple[Any, ...]) -> str:
@@ -327,9 +329,8 @@ _EXPECTED = {
 }
 
 
-def _convert(exc: ValidationError, data: Any, lines: Lines, source: str) -> ScenarioError:
-    """The first pydantic error as a one-line ScenarioError with the real key path."""
-    err = exc.errors()[0]
+def error_key_path(err: Any, data: Any) -> list[Any]:
+    """The key path in the user's data of one pydantic error (tags of unions left out)."""
     path: list[Any] = []
     node = data
     for part in err["loc"]:
@@ -341,6 +342,13 @@ def _convert(exc: ValidationError, data: Any, lines: Lines, source: str) -> Scen
             node = node[part]
         elif err["type"] == "missing" and part == err["loc"][-1]:
             path.append(part)
+    return path
+
+
+def _convert(exc: ValidationError, data: Any, lines: Lines, source: str) -> ScenarioError:
+    """The first pydantic error as a one-line ScenarioError with the real key path."""
+    err = exc.errors()[0]
+    path = error_key_path(err, data)
     kind = err["type"]
     msg = err["msg"]
     from_validator = msg.startswith("Value error, ")

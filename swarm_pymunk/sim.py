@@ -52,6 +52,45 @@ class BlowUp(RuntimeError):
     """The state went non-finite or faster than physics.max_speed."""
 
 
+class _GracefulInterrupt:
+    """Turn the first Ctrl-C into a flag the loop checks between steps.
+
+    A KeyboardInterrupt raised inside compiled code (numba, Chipmunk) can surface as a
+    SystemError; stopping at a step boundary keeps the recorded state whole. A second
+    Ctrl-C interrupts at once. Only the main thread can own signal handlers: elsewhere
+    (dask worker threads) nothing is installed.
+    """
+
+    def __init__(self) -> None:
+        import signal
+        import threading
+
+        self.requested = False
+        self._previous = None
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.getsignal(signal.SIGINT)
+            if self._previous is signal.default_int_handler:
+                signal.signal(signal.SIGINT, self._handle)
+            else:  # someone else owns SIGINT (a sweep, a notebook): leave it to them
+                self._previous = None
+
+    def _handle(self, signum: int, frame: object) -> None:
+        import signal
+
+        if self.requested:
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+            raise KeyboardInterrupt
+        self.requested = True
+
+    def restore(self) -> None:
+        """Put the previous SIGINT handler back."""
+        if self._previous is not None:
+            import signal
+
+            signal.signal(signal.SIGINT, self._previous)
+            self._previous = None
+
+
 @dataclass(slots=True)
 class Setup:
     """Everything drawn or derived before the first step (pure of pymunk)."""
@@ -148,13 +187,16 @@ def simulate(scenario: Scenario, *, progress: bool = False) -> Result:
     )
     loop = _Loop(scenario, st, world, controller, sensor, rng)
     status, reason = "completed", ""
+    stop = _GracefulInterrupt()
     try:
-        loop.run(progress)
+        loop.run(progress, stop)
     except BlowUp as exc:
         status, reason = "failed", str(exc)
     except KeyboardInterrupt:
         status, reason = "interrupted", f"interrupted by the user at t = {loop.t:.3f} s"
         loop.record_final()
+    finally:
+        stop.restore()
     wall = time.perf_counter() - wall0
     return loop.result(status, reason, wall)
 
@@ -225,12 +267,14 @@ class _Loop:
 
     # ---------------------------------------------------------------- main loop
 
-    def run(self, progress: bool) -> None:
+    def run(self, progress: bool, stop: _GracefulInterrupt | None = None) -> None:
         bar = _progress_bar(self.sc, progress)
         next_event = 0
         chunk = max(1, self.n_steps // 200)
         wall0 = time.perf_counter()
         for k in range(self.n_steps):
+            if stop is not None and stop.requested:
+                raise KeyboardInterrupt
             self.step_index = k
             self.t = k * self.dt
             event_due = (

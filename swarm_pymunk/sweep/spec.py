@@ -31,7 +31,7 @@ import yaml
 from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from swarm_pymunk.scenario import ScenarioError
+from swarm_pymunk.scenario import ScenarioError, error_key_path
 from swarm_pymunk.schema.common import (
     FiniteFloat,
     Model,
@@ -456,17 +456,7 @@ def _convert(
 ) -> SweepError:
     """The first pydantic error as a one-line SweepError with the real key path."""
     err = exc.errors()[0]
-    path: list[Any] = []
-    node = data
-    for part in err["loc"]:
-        if isinstance(node, dict) and part in node:
-            path.append(part)
-            node = node[part]
-        elif isinstance(node, list) and isinstance(part, int) and part < len(node):
-            path.append(part)
-            node = node[part]
-        elif err["type"] == "missing" and part == err["loc"][-1]:
-            path.append(part)
+    path = error_key_path(err, data)
     ctx = err.get("ctx") or {}
     if err["type"] == "sweep":
         message = str(ctx.get("message", err["msg"]))

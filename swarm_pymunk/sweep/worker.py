@@ -104,6 +104,8 @@ def run_one(runspec: RunSpec, options: RunOptions | None = None) -> dict[str, An
                 result = simulate(scenario)
             messages = list(dict.fromkeys(str(w.message) for w in got))
             tolerance = scenario.metrics.tolerance
+            if result.status == "interrupted":  # Ctrl-C reached this worker: not a finished run
+                raise KeyboardInterrupt(result.reason)
             metrics = dict(result.metrics)
             status, reason = result.status, result.reason
             if status != "completed":
