@@ -69,18 +69,10 @@ def bench_scenario(
     )
 
 
-def _loop(scenario: Scenario):  # noqa: ANN202
-    from swarm_pymunk.control import Controller
-    from swarm_pymunk.sensing import Sensor
-    from swarm_pymunk.sim import _Loop, prepare
-    from swarm_pymunk.world import World
+def _loop(scenario: Scenario):  # noqa: ANN202 - the simulator's own loop, not yet run
+    from swarm_pymunk.sim import build_loop
 
-    rng = np.random.default_rng(scenario.seed)
-    st = prepare(scenario, rng)
-    world = World(scenario, st.start, st.radii, st.masses, st.frictions, st.elasticities)
-    ctl = Controller(scenario.control, st.edges, scenario.robots.count)
-    sensor = Sensor(scenario.sensing_range, 0.0, 0.0, st.sensing_seed)
-    return _Loop(scenario, st, world, ctl, sensor, rng)
+    return build_loop(scenario)
 
 
 def time_full(scenario: Scenario) -> tuple[float, float, list[np.ndarray]]:

@@ -171,21 +171,8 @@ def simulate(scenario: Scenario, *, progress: bool = False) -> Result:
     A blow-up returns a Result with status 'failed' and the reason; Ctrl-C returns what was
     recorded so far with status 'interrupted'. Bad scenarios raise ScenarioError before the run.
     """
-    from swarm_pymunk.world import World
-
     wall0 = time.perf_counter()
-    rng = np.random.default_rng(scenario.seed)
-    st = prepare(scenario, rng)
-    n = scenario.robots.count
-    world = World(scenario, st.start, st.radii, st.masses, st.frictions, st.elasticities)
-    controller = Controller(scenario.control, st.edges, n)
-    sensor = Sensor(
-        scenario.sensing_range,
-        scenario.sensing.noise_std,
-        scenario.sensing.dropout,
-        st.sensing_seed,
-    )
-    loop = _Loop(scenario, st, world, controller, sensor, rng)
+    loop = build_loop(scenario)
     status, reason = "completed", ""
     stop = _GracefulInterrupt()
     try:
@@ -199,6 +186,23 @@ def simulate(scenario: Scenario, *, progress: bool = False) -> Result:
         stop.restore()
     wall = time.perf_counter() - wall0
     return loop.result(status, reason, wall)
+
+
+def build_loop(scenario: Scenario) -> _Loop:
+    """Draw, check and build everything a run needs (world, controller, sensor), not yet run."""
+    from swarm_pymunk.world import World
+
+    rng = np.random.default_rng(scenario.seed)
+    st = prepare(scenario, rng)
+    world = World(scenario, st.start, st.radii, st.masses, st.frictions, st.elasticities)
+    controller = Controller(scenario.control, st.edges, scenario.robots.count)
+    sensor = Sensor(
+        scenario.sensing_range,
+        scenario.sensing.noise_std,
+        scenario.sensing.dropout,
+        st.sensing_seed,
+    )
+    return _Loop(scenario, st, world, controller, sensor, rng)
 
 
 class _Loop:
