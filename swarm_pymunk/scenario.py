@@ -13,6 +13,7 @@ import copy
 import difflib
 import math
 import os
+import re
 import types
 import typing
 import warnings
@@ -57,17 +58,32 @@ Lines = dict[tuple[Any, ...], int]
 
 
 class _Loader(yaml.SafeLoader):
-    pass
+    """SafeLoader that also reads `1e-3` and `1.0e6` as floats (YAML 1.2; PyYAML gives str)."""
 
 
-def _read_yaml(text: str, source: str) -> tuple[Any, Lines]:
-    """Parse YAML text; return the data and a map key-path -> 1-based line."""
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
+def read_yaml(
+    text: str, source: str, empty: str = "expected a mapping with robots and shape"
+) -> tuple[Any, Lines]:
+    """Parse YAML text; return the data and a map key-path -> 1-based line.
+
+    Raises:
+        ScenarioError: tabs used for indentation, a syntax error (with its line), or an empty
+            file (`empty` says what was expected instead).
+    """
     if "\t" in text:
         for n, line in enumerate(text.splitlines(), 1):
             if "\t" in line[: len(line) - len(line.lstrip())]:
                 raise ScenarioError("", "tab used for indentation (use spaces)", n, source)
     try:
         node = yaml.compose(text, Loader=_Loader)
+        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
@@ -75,15 +91,9 @@ def _read_yaml(text: str, source: str) -> tuple[Any, Lines]:
             "", f"YAML syntax error: {problem}", mark.line + 1 if mark else None, source
         ) from None
     if node is None:
-        raise ScenarioError(
-            "", "the file is empty: expected a mapping with robots and shape", None, source
-        )
+        raise ScenarioError("", f"the file is empty: {empty}", None, source)
     lines: Lines = {}
     _collect_lines(node, (), lines)
-    try:
-        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - SafeLoader subclass
-    except yaml.YAMLError as exc:  # pragma: no cover - compose already parsed it
-        raise ScenarioError("", f"YAML error: {exc}", None, source) from None
     return data, lines
 
 
@@ -112,7 +122,7 @@ def _load_raw(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict[str, Any], 
         raise ScenarioError("", f"file not found: {path}", None, "") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError("", f"cannot read {path}: {exc}", None, "") from None
-    data, lines = _read_yaml(text, source)
+    data, lines = read_yaml(text, source)
     if not isinstance(data, dict):
         raise ScenarioError(
             "", f"expected a mapping of keys at the top level, got {type(data).__name__}", 1, source
@@ -252,7 +262,8 @@ def _dotted(path: tuple[Any, ...]) -> str:
     return ".".join(str(p) for p in path)
 
 
-def _line(lines: Lines, path: tuple[Any, ...]) -> int | None:
+def line_of(lines: Lines, path: tuple[Any, ...]) -> int | None:
+    """The file line of the deepest known prefix of `path`."""
     while path:
         if path in lines:
             return lines[path]
@@ -312,7 +323,7 @@ def _check_keys(
             valid = sorted(fields)
             close = difflib.get_close_matches(str(key), valid, n=1, cutoff=0.5)
             hint = f"; did you mean '{close[0]}'?" if close else f"; valid keys: {', '.join(valid)}"
-            raise ScenarioError(_dotted(here), f"unknown key{hint}", _line(lines, here), source)
+            raise ScenarioError(_dotted(here), f"unknown key{hint}", line_of(lines, here), source)
         annotation = fields[key].annotation
         for sub in _model_types(annotation, value)[:1]:
             _check_keys(value, sub, here, lines, source)
@@ -374,7 +385,7 @@ def _convert(exc: ValidationError, data: Any, lines: Lines, source: str) -> Scen
         message = message.replace("input should be", "expected")
         if "input" in err and not from_validator:
             message += f", got {_short(err['input'])}"
-    return ScenarioError(_dotted(tuple(path)), message, _line(lines, tuple(path)), source)
+    return ScenarioError(_dotted(tuple(path)), message, line_of(lines, tuple(path)), source)
 
 
 def _short(value: Any) -> str:
@@ -386,7 +397,7 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
     """Checks that span blocks: timing, graph indices, event indices, the paper's assumptions."""
 
     def fail(path: tuple[Any, ...], message: str) -> None:
-        raise ScenarioError(_dotted(path), message, _line(lines, path), source)
+        raise ScenarioError(_dotted(path), message, line_of(lines, path), source)
 
     dt = scenario.physics.dt
     if scenario.control.period is not None:

@@ -56,7 +56,18 @@ class Physics(Model):
 # ---------------------------------------------------------------- control
 
 
-class Repulsion(Model):
+class _PairLaw(Model):
+    """What eq. 4 and eq. 5 share: an exponent that must be a positive even integer."""
+
+    @field_validator("exponent", check_fields=False)
+    @classmethod
+    def _even(cls, k: int) -> int:
+        if k % 2:
+            raise ValueError(f"expected a positive even integer, got {k}")
+        return k
+
+
+class Repulsion(_PairLaw):
     """Collision avoidance, eq. 4: g = gain · r^-k1 on the sensed graph within δ."""
 
     kind: Literal["repulsion"]
@@ -75,13 +86,6 @@ class Repulsion(Model):
         description="Distances below this are clipped (counted as clip events), m; default δ/20.",
     )
 
-    @field_validator("exponent")
-    @classmethod
-    def _even(cls, k: int) -> int:
-        if k % 2:
-            raise ValueError(f"expected a positive even integer, got {k}")
-        return k
-
     @property
     def r_floor(self) -> float:
         """The clipping floor on r, m."""
@@ -99,7 +103,7 @@ class EdgeList(Model):
     )
 
 
-class Proximity(Model):
+class Proximity(_PairLaw):
     """Proximity maintenance, eq. 5: g = gain · (ε − r)^-k2 on a static graph G_d."""
 
     kind: Literal["proximity"]
@@ -125,13 +129,6 @@ class Proximity(Model):
         None,
         description="ε − r is clipped below this (counted as clip events), m; default ε'/50.",
     )
-
-    @field_validator("exponent")
-    @classmethod
-    def _even(cls, k: int) -> int:
-        if k % 2:
-            raise ValueError(f"expected a positive even integer, got {k}")
-        return k
 
     @model_validator(mode="after")
     def _band_below_range(self) -> Proximity:

@@ -23,7 +23,6 @@ from __future__ import annotations
 import difflib
 import math
 import os
-import re
 from pathlib import Path
 from typing import Any, Literal
 
@@ -31,7 +30,7 @@ import yaml
 from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
-from swarm_pymunk.scenario import ScenarioError, error_key_path
+from swarm_pymunk.scenario import ScenarioError, error_key_path, line_of, read_yaml
 from swarm_pymunk.schema.common import (
     FiniteFloat,
     Model,
@@ -350,7 +349,10 @@ def load_sweep(
             text = p.read_text()
         except OSError as exc:
             raise SweepError("", f"cannot read {p}: {exc.strerror or exc}") from None
-        data, lines = _read_yaml(text, source)
+        try:
+            data, lines = read_yaml(text, source, empty="expected a mapping with 'base'")
+        except ScenarioError as exc:  # the same YAML reader as scenarios, a sweep's error
+            raise SweepError(exc.path, exc.message, exc.line, exc.source) from None
         root = Path(base_dir) if base_dir is not None else p.resolve().parent
     if not isinstance(data, dict):
         raise SweepError(
@@ -375,54 +377,6 @@ def load_sweep(
         raise _convert(exc, data, lines, source) from None
     spec._lines, spec._source = lines, source
     return spec
-
-
-class _Loader(yaml.SafeLoader):
-    """SafeLoader that also reads `1e-3` and `1.0e6` as floats (YAML 1.2; PyYAML gives str)."""
-
-
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
-)
-
-
-def _read_yaml(text: str, source: str) -> tuple[Any, dict[tuple[Any, ...], int]]:
-    try:
-        node = yaml.compose(text, Loader=_Loader)
-        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise SweepError(
-            "", f"YAML syntax error: {problem}", mark.line + 1 if mark else None, source
-        ) from None
-    if node is None:
-        raise SweepError("", "the file is empty: expected a mapping with 'base'", None, source)
-    lines: dict[tuple[Any, ...], int] = {}
-
-    def walk(n: yaml.Node, path: tuple[Any, ...]) -> None:
-        lines.setdefault(path, n.start_mark.line + 1)
-        if isinstance(n, yaml.MappingNode):
-            for k, v in n.value:
-                lines[path + (k.value,)] = k.start_mark.line + 1
-                walk(v, path + (k.value,))
-        elif isinstance(n, yaml.SequenceNode):
-            for i, v in enumerate(n.value):
-                walk(v, path + (i,))
-
-    walk(node, ())
-    return data, lines
-
-
-def line_of(lines: dict[tuple[Any, ...], int], path: tuple[Any, ...]) -> int | None:
-    """The file line of the deepest known prefix of `path`."""
-    while path:
-        if path in lines:
-            return lines[path]
-        path = path[:-1]
-    return None
 
 
 def _line_of_dotted(lines: dict[tuple[Any, ...], int], dotted: str) -> int | None:
