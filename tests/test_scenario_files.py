@@ -104,3 +104,13 @@ def test_set_and_base_resolve_as_documented(tmp_path):
         load_scenario(sub, {"control.interactions.5.range": 3.0})
     with pytest.raises(ScenarioError, match=r"--set: expected key=value"):
         parse_set("robots.mass")
+
+
+def test_arena_none_spelled_as_in_the_design():
+    data = {
+        "robots": {"count": 2, "start": {"kind": "ring", "radius": 5}},
+        "shape": {"kind": "circle", "radius": 4},
+    }
+    assert load_scenario(dict(data, arena="none")).arena is None
+    walls = load_scenario(dict(data, arena={"kind": "walls", "box": [-9, -9, 9, 9]})).arena
+    assert walls.box == (-9.0, -9.0, 9.0, 9.0)

@@ -484,11 +484,16 @@ class Scenario(Model):
     shape: ShapeSpec
     schedule: list[ScheduleEntry] = Field(default_factory=list)
     obstacles: list[Obstacle] = Field(default_factory=list)
-    arena: Walls | None = Field(None, description="Walls around the world, or null.")
+    arena: Walls | None = Field(None, description="Walls around the world, or none (null).")
     events: list[Event] = Field(default_factory=list)
     record: Record = Field(default_factory=Record)
     metrics: Metrics = Field(default_factory=Metrics)
     render: Render = Field(default_factory=Render)
+
+    @field_validator("arena", mode="before")
+    @classmethod
+    def _arena_none(cls, value: object) -> object:
+        return None if value == "none" else value  # DESIGN.md spells "no arena" as `none`
 
     @property
     def control_period(self) -> float:
