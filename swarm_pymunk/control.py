@@ -160,6 +160,7 @@ class Controller:
             (self.edge_keys % self.n).astype(np.int64) if len(both) else np.zeros(0, np.int64)
         )
         self._order: np.ndarray | None = None  # last cell order (a warm start for the sort)
+        self._lists: tuple | None = None  # (cell, positions, alive, ptr, idx) of the last build
 
     def _shape_and_damping(self, q: np.ndarray, v: np.ndarray, shape: Shape):
         s, grad_s = shape.evaluate(q)
@@ -204,17 +205,14 @@ class Controller:
         rep, prox = self.repulsion, self.proximity
         if rep is not None:
             cell = min(rep.delta + 6.0 * math.sqrt(2.0) * sensor.noise_std, sensor.range)
-            if self._order is None or len(self._order) != len(q):
-                self._order = np.arange(len(q), dtype=np.int64)
-            order, keys = kernels.cell_order(q, alive, cell, self._order)
-            self._order = order
+            nb_ptr, nb_idx = self._verlet(q, alive, cell)
         else:
-            cell, order, keys = 1.0, _NO_ORDER, _NO_KEYS
+            cell, nb_ptr, nb_idx = 1.0, _NO_PTR, _NO_IDX
         acc, rc, pc, dmin, e_rep = kernels.pair_accelerations(
             q,
             alive,
-            order,
-            keys,
+            nb_ptr,
+            nb_idx,
             cell,
             sensor.range,
             sensor.noise_std,
@@ -230,6 +228,35 @@ class Controller:
         )
         u += acc
         return ControlOutput(u, s, grad_s, rc, pc, dmin, e_rep if want_energy else None)
+
+    def _verlet(
+        self, q: np.ndarray, alive: np.ndarray, cell: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Verlet lists of pairs within cell + skin, rebuilt once a robot has moved skin / 2.
+
+        Any pair closer than `cell` now was closer than cell + skin at the last build, so the
+        kernel sees every pair it needs; each list is ascending, so a robot's sum never depends
+        on when (or because of whom) the lists were rebuilt.
+        """
+        from swarm_pymunk import kernels
+
+        skin = 0.5 * cell
+        v = self._lists
+        if (
+            v is None
+            or v[0] != cell
+            or v[1].shape != q.shape
+            or not np.array_equal(v[2], alive)
+            or kernels.max_displacement2(q, v[1], alive) > (0.5 * skin) ** 2
+        ):
+            reach = cell + skin
+            if self._order is None or len(self._order) != len(q):
+                self._order = np.arange(len(q), dtype=np.int64)
+            order, keys = kernels.cell_order(q, alive, reach, self._order)
+            self._order = order
+            ptr, idx = kernels.verlet_lists(q, alive, order, keys, reach)
+            self._lists = v = (cell, q.copy(), alive.copy(), ptr, idx)
+        return v[3], v[4]
 
     def repulsion_energy(self, q: np.ndarray, alive: np.ndarray) -> float:
         """Σ over undirected pairs within δ of g (true positions)."""
@@ -266,8 +293,8 @@ def _hashes(sensor: Sensor, tick: int) -> tuple[np.uint64, np.uint64, np.uint64]
 
 
 _NO_HASH = (np.uint64(0), np.uint64(0), np.uint64(0))
-_NO_ORDER = np.zeros(0, dtype=np.int64)
-_NO_KEYS = np.zeros(0, dtype=np.int64)
+_NO_PTR = np.zeros(1, dtype=np.int64)
+_NO_IDX = np.zeros(0, dtype=np.int64)
 
 
 def _rep_args(law: RepulsionLaw | None) -> tuple:

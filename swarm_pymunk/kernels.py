@@ -105,6 +105,71 @@ def cell_order(q, alive, h, order):  # noqa: ANN001, ANN201 - numba
     return out, sk
 
 
+@njit(cache=True)
+def verlet_lists(q, alive, order, sorted_keys, reach):  # noqa: ANN001, ANN201 - numba
+    """Every living robot's neighbours closer than `reach`, as CSR sorted by index.
+
+    `order`, `sorted_keys` come from `cell_order` with cell size `reach`. Returns (ptr, idx):
+    robot i's neighbours are idx[ptr[i]:ptr[i + 1]], ascending.
+    """
+    n = q.shape[0]
+    m = sorted_keys.shape[0]
+    r2 = reach * reach
+    ptr = np.zeros(n + 1, dtype=np.int64)
+    for sweep in range(2):  # count, then fill
+        if sweep == 1:
+            for i in range(n):
+                ptr[i + 1] += ptr[i]
+            idx = np.empty(ptr[n], dtype=np.int64)
+            fill = ptr[:-1].copy()
+        for i in range(n):
+            if not alive[i]:
+                continue
+            cx = np.int64(math.floor(q[i, 0] / reach)) + _OFFSET
+            cy = np.int64(math.floor(q[i, 1] / reach)) + _OFFSET
+            for dx in range(-1, 2):
+                first = ((cx + dx) << np.int64(31)) | (cy - 1)
+                last = ((cx + dx) << np.int64(31)) | (cy + 1)
+                p = _lower_bound(sorted_keys, first)
+                while p < m and sorted_keys[p] <= last:
+                    j = order[p]
+                    p += 1
+                    if j == i:
+                        continue
+                    rx = q[i, 0] - q[j, 0]
+                    ry = q[i, 1] - q[j, 1]
+                    if rx * rx + ry * ry < r2:
+                        if sweep == 0:
+                            ptr[i + 1] += 1
+                        else:
+                            idx[fill[i]] = j
+                            fill[i] += 1
+            if sweep == 1:  # ascending neighbour indices: i's summation order is its own
+                a, b = ptr[i], ptr[i + 1]
+                for u in range(a + 1, b):
+                    v = idx[u]
+                    w = u - 1
+                    while w >= a and idx[w] > v:
+                        idx[w + 1] = idx[w]
+                        w -= 1
+                    idx[w + 1] = v
+    return ptr, idx
+
+
+@njit(cache=True)
+def max_displacement2(q, ref, alive):  # noqa: ANN001, ANN201 - numba
+    """Largest squared distance a living robot moved from `ref`, m²."""
+    out = 0.0
+    for i in range(q.shape[0]):
+        if alive[i]:
+            dx = q[i, 0] - ref[i, 0]
+            dy = q[i, 1] - ref[i, 1]
+            d2 = dx * dx + dy * dy
+            if d2 > out:
+                out = d2
+    return out
+
+
 @njit(cache=True, inline="always")
 def _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2):  # noqa: ANN001, ANN202
     """Robot i's reading of q_i − q_j: (seen, rx, ry) after dropout and noise."""
@@ -124,8 +189,8 @@ def _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2):  # noqa: ANN00
 def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
     q,
     alive,
-    order,
-    sorted_keys,
+    nb_ptr,
+    nb_idx,
     cell,
     sense_range,
     noise_std,
@@ -152,9 +217,11 @@ def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
 ):
     """Pair terms of eq. 3 for every living robot.
 
-    Repulsion visits the robots in the 3 × 3 cells of size `cell` around each robot (cell >=
-    δ, plus a margin for noise); proximity visits each robot's G_d neighbours. Either counts
-    only neighbours strictly within `sense_range` (true distance), as `Sensor` does.
+    Repulsion visits each robot's Verlet list (`verlet_lists`: every robot that was within
+    `cell` plus a skin when the lists were built, ascending); proximity visits each robot's
+    G_d neighbours. Either counts only neighbours strictly within `sense_range` (true
+    distance), as `Sensor` does; repulsion also only those within `cell` (>= δ, plus a margin
+    for noise).
 
     Returns:
         acc: (N, 2) −Σ_j ∇_i g_ij, m/s².
@@ -170,7 +237,6 @@ def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
     prox_clips = 0
     min_d2 = np.inf
     rep_energy = 0.0
-    m = sorted_keys.shape[0]
     slope1 = gain1 * k1 * _ipow(1.0 / delta, k1 + 1) if smooth1 else 0.0
     val1 = gain1 * _ipow(1.0 / delta, k1) if smooth1 else 0.0
     slope2 = gain2 * k2 * _ipow(1.0 / band, k2 + 1) if smooth2 else 0.0
@@ -183,49 +249,39 @@ def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
         ax = 0.0
         ay = 0.0
         if rep_on:
-            cx = np.int64(math.floor(xi / cell)) + _OFFSET
-            cy = np.int64(math.floor(yi / cell)) + _OFFSET
-            for dx in range(-1, 2):
-                # cells (cx+dx, cy-1..cy+1) have consecutive keys: one search per row
-                first = ((cx + dx) << np.int64(31)) | (cy - 1)
-                last = ((cx + dx) << np.int64(31)) | (cy + 1)
-                p = _lower_bound(sorted_keys, first)
-                while p < m and sorted_keys[p] <= last:
-                    j = order[p]
-                    p += 1
-                    if j == i:
-                        continue
-                    rx = xi - q[j, 0]
-                    ry = yi - q[j, 1]
-                    d2 = rx * rx + ry * ry
-                    if d2 >= c2 or d2 >= r2max:
-                        continue
-                    if d2 < min_d2:
-                        min_d2 = d2
-                    if want_energy and j > i and d2 < delta * delta:
-                        rc = max(math.sqrt(d2), floor1)
-                        g = gain1 * _ipow(1.0 / rc, k1)
-                        if smooth1:
-                            g = g - val1 + slope1 * (rc - delta)
-                        rep_energy += g
-                    seen, rx, ry = _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2)
-                    if not seen:
-                        continue
-                    r = math.sqrt(rx * rx + ry * ry)
-                    if r >= delta:
-                        continue
-                    if r > 0.0:
-                        ux = rx / r
-                        uy = ry / r
-                    else:
-                        ux = 1.0 if i < j else -1.0
-                        uy = 0.0
-                    if r < floor1:
-                        rep_clips += 1
-                    rc = max(r, floor1)
-                    mag = gain1 * k1 * _ipow(1.0 / rc, k1 + 1) - slope1
-                    ax += mag * ux
-                    ay += mag * uy
+            for p in range(nb_ptr[i], nb_ptr[i + 1]):
+                j = nb_idx[p]
+                rx = xi - q[j, 0]
+                ry = yi - q[j, 1]
+                d2 = rx * rx + ry * ry
+                if d2 >= c2 or d2 >= r2max:
+                    continue
+                if d2 < min_d2:
+                    min_d2 = d2
+                if want_energy and j > i and d2 < delta * delta:
+                    rc = max(math.sqrt(d2), floor1)
+                    g = gain1 * _ipow(1.0 / rc, k1)
+                    if smooth1:
+                        g = g - val1 + slope1 * (rc - delta)
+                    rep_energy += g
+                seen, rx, ry = _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2)
+                if not seen:
+                    continue
+                r = math.sqrt(rx * rx + ry * ry)
+                if r >= delta:
+                    continue
+                if r > 0.0:
+                    ux = rx / r
+                    uy = ry / r
+                else:
+                    ux = 1.0 if i < j else -1.0
+                    uy = 0.0
+                if r < floor1:
+                    rep_clips += 1
+                rc = max(r, floor1)
+                mag = gain1 * k1 * _ipow(1.0 / rc, k1 + 1) - slope1
+                ax += mag * ux
+                ay += mag * uy
         if prox_on:
             for e in range(adj_ptr[i], adj_ptr[i + 1]):
                 j = adj_idx[e]
