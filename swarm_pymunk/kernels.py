@@ -171,6 +171,14 @@ def max_displacement2(q, ref, alive):  # noqa: ANN001, ANN201 - numba
 
 
 @njit(cache=True, inline="always")
+def _unit(rx, ry, r, i, j):  # noqa: ANN001, ANN202 - numba
+    """(rx, ry) / r, or ±x by index order for coincident robots (as the numpy reference)."""
+    if r > 0.0:
+        return rx / r, ry / r
+    return (1.0 if i < j else -1.0), 0.0
+
+
+@njit(cache=True, inline="always")
 def _sense(rx, ry, i, j, noise_std, dropout, h_drop, h_n1, h_n2):  # noqa: ANN001, ANN202
     """Robot i's reading of q_i − q_j: (seen, rx, ry) after dropout and noise."""
     if dropout > 0.0 and _uniform(h_drop, i, j) < dropout:
@@ -270,12 +278,7 @@ def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
                 r = math.sqrt(rx * rx + ry * ry)
                 if r >= delta:
                     continue
-                if r > 0.0:
-                    ux = rx / r
-                    uy = ry / r
-                else:
-                    ux = 1.0 if i < j else -1.0
-                    uy = 0.0
+                ux, uy = _unit(rx, ry, r, i, j)
                 if r < floor1:
                     rep_clips += 1
                 rc = max(r, floor1)
@@ -297,12 +300,7 @@ def pair_accelerations(  # noqa: ANN201, PLR0913 - numba kernel
                 r = math.sqrt(rx * rx + ry * ry)
                 if r < inner:
                     continue
-                if r > 0.0:
-                    ux = rx / r
-                    uy = ry / r
-                else:
-                    ux = 1.0 if i < j else -1.0
-                    uy = 0.0
+                ux, uy = _unit(rx, ry, r, i, j)
                 gap = eps - r
                 if gap < floor2:
                     prox_clips += 1

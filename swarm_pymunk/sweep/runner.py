@@ -268,17 +268,17 @@ def run_sweep(
 
     try:
         done = store.done_ids()
-        todo = [r for r in runs if r.run_id not in done]
-        resumed = len(runs) - len(todo)
+        to_run = [r for r in runs if r.run_id not in done]
+        resumed = len(runs) - len(to_run)
         progress = _Progress(len(runs), store.rows(ids), quiet)
         ran = 0
         try:
-            for rs in (r for r in todo if r.invalid):  # nothing to simulate: the parent writes it
+            for rs in (r for r in to_run if r.invalid):  # nothing to simulate: the parent writes it
                 row = run_one(rs)
                 ran += store.put(row)
                 progress.add(row)
-            todo = [r for r in todo if not r.invalid]
-            if todo:
+            to_run = [r for r in to_run if not r.invalid]
+            if to_run:
                 options = RunOptions(
                     success=spec.success,
                     keep_dir=str((out_dir / "runs").resolve())
@@ -289,7 +289,7 @@ def run_sweep(
                 handle = open_executor(workers, scheduler)
                 interrupted = True
                 try:
-                    ran += _execute(todo, handle, store, options, progress, task=_task, every=table)
+                    ran += _execute(to_run, handle, store, options, progress, task=_task, every=table)
                     interrupted = False
                 finally:
                     handle.close(cancel=interrupted)
