@@ -289,7 +289,9 @@ def run_sweep(
                 handle = open_executor(workers, scheduler)
                 interrupted = True
                 try:
-                    ran += _execute(to_run, handle, store, options, progress, task=_task, every=table)
+                    ran += _execute(
+                        to_run, handle, store, options, progress, task=_task, every=table
+                    )
                     interrupted = False
                 finally:
                     handle.close(cancel=interrupted)
