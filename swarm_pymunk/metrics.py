@@ -8,6 +8,22 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+FINAL_METRICS = (
+    "boundary_error_mean",
+    "boundary_error_max",
+    "on_boundary_fraction",
+    "min_separation",
+    "spacing_cv",
+    "max_edge_length",
+    "edges_kept",
+    "energy_final",
+    "energy_increase_max",
+    "converged_time",
+    "contacts",
+    "wall_time",
+)
+"""Final metrics of DESIGN.md §4, in table order."""
+
 
 def nearest_neighbour_distances(q: np.ndarray) -> np.ndarray:
     """(N,) distance from each robot to its nearest neighbour, m (inf for a lone robot)."""

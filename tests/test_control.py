@@ -31,6 +31,18 @@ def two_robot_u(ctl, qi, qj, sensing_range=20.0):
     return out.u + 2 * ctl.shape_gain * s[:, None] * g, out
 
 
+def fd_gradient(law, qi, qj, h=1e-6):
+    """∇_i g(‖q_i − q_j‖) by central differences of the law's potential."""
+    grad = np.zeros(2)
+    for axis in range(2):
+        e = np.zeros(2)
+        e[axis] = h
+        gp = law.potential(np.array([np.linalg.norm(qi + e - qj)]))[0]
+        gm = law.potential(np.array([np.linalg.norm(qi - e - qj)]))[0]
+        grad[axis] = (gp - gm) / (2 * h)
+    return grad
+
+
 @pytest.mark.parametrize("cutoff", ["hard", "smooth"])
 @settings(max_examples=30, deadline=None)
 @given(r=st.floats(0.3, 1.95), angle=st.floats(0, 6.28))
@@ -42,16 +54,9 @@ def test_repulsion_force_is_minus_gradient_of_potential(cutoff, r, angle):
     qj = np.array([0.3, -0.2])
     qi = qj + r * np.array([np.cos(angle), np.sin(angle)])
     u, _ = two_robot_u(ctl, qi, qj)
-    h = 1e-6
-    grad = []
-    for axis in range(2):
-        e = np.zeros(2)
-        e[axis] = h
-        gp = law.potential(np.array([np.linalg.norm(qi + e - qj)]))[0]
-        gm = law.potential(np.array([np.linalg.norm(qi - e - qj)]))[0]
-        grad.append((gp - gm) / (2 * h))
+    grad = fd_gradient(law, qi, qj)
     scale = max(1.0, float(np.linalg.norm(grad)))
-    np.testing.assert_allclose(u[0], -np.array(grad), rtol=1e-5, atol=1e-8 * scale)
+    np.testing.assert_allclose(u[0], -grad, rtol=1e-5, atol=1e-8 * scale)
     np.testing.assert_allclose(u[0], -u[1], rtol=1e-12, atol=1e-12)  # ∇_i g = −∇_j g
     assert np.dot(u[0], qi - qj) > -1e-12  # pushes i away from j
 
@@ -69,18 +74,11 @@ def test_proximity_force_is_minus_gradient_of_potential(cutoff, r, angle):
     qj = np.array([1.0, 2.0])
     qi = qj + r * np.array([np.cos(angle), np.sin(angle)])
     u, _ = two_robot_u(ctl, qi, qj)
-    h = 1e-6
-    grad = []
-    for axis in range(2):
-        e = np.zeros(2)
-        e[axis] = h
-        gp = law.potential(np.array([np.linalg.norm(qi + e - qj)]))[0]
-        gm = law.potential(np.array([np.linalg.norm(qi - e - qj)]))[0]
-        grad.append((gp - gm) / (2 * h))
+    grad = fd_gradient(law, qi, qj)
     # central differences of a steep barrier: the error scales with the force, so compare
     # components relative to the force's norm
     scale = max(1.0, float(np.linalg.norm(grad)))
-    np.testing.assert_allclose(u[0], -np.array(grad), rtol=1e-5, atol=1e-8 * scale)
+    np.testing.assert_allclose(u[0], -grad, rtol=1e-5, atol=1e-8 * scale)
     assert np.dot(u[0], qj - qi) > 0  # pulls i toward j
 
 

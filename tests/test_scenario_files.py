@@ -114,3 +114,16 @@ def test_arena_none_spelled_as_in_the_design():
     assert load_scenario(dict(data, arena="none")).arena is None
     walls = load_scenario(dict(data, arena={"kind": "walls", "box": [-9, -9, 9, 9]})).arena
     assert walls.box == (-9.0, -9.0, 9.0, 9.0)
+
+
+def test_simulate_reports_exactly_the_metrics_the_sweep_table_knows():
+    from swarm_pymunk.metrics import FINAL_METRICS
+    from swarm_pymunk.sweep.spec import EXTRA_METRICS
+
+    data = {
+        "duration": 0.2,
+        "robots": {"count": 3, "start": {"kind": "ring", "radius": 5}},
+        "shape": {"kind": "circle", "radius": 4},
+    }
+    metrics = simulate(load_scenario(data)).metrics
+    assert set(metrics) == set(FINAL_METRICS) | set(EXTRA_METRICS)

@@ -30,6 +30,7 @@ import yaml
 from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
+from swarm_pymunk.metrics import FINAL_METRICS
 from swarm_pymunk.scenario import ScenarioError, error_key_path, line_of, read_yaml
 from swarm_pymunk.schema.common import (
     FiniteFloat,
@@ -51,21 +52,7 @@ __all__ = [
     "load_sweep",
 ]
 
-FINAL_METRICS = (
-    "boundary_error_mean",
-    "boundary_error_max",
-    "on_boundary_fraction",
-    "min_separation",
-    "spacing_cv",
-    "max_edge_length",
-    "edges_kept",
-    "energy_final",
-    "energy_increase_max",
-    "converged_time",
-    "contacts",
-    "wall_time",
-)
-"""Final metrics of DESIGN.md §4, in table order."""
+
 
 EXTRA_METRICS = (
     "contacts_robot_robot",

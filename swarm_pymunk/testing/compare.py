@@ -295,7 +295,7 @@ def assert_formation(
         worst = float(dist.max())
         if not worst <= boundary_error_max:
             bad = np.flatnonzero(dist > boundary_error_max)
-            local = bad[np.argsort(-dist[bad], kind="stable")][:WORST]
+            local = _worst_first(bad, dist)
             problems.append(
                 f"boundary_error_max: {worst:.4g} m > {boundary_error_max:.4g} m "
                 f"({len(bad)} of {len(ids)} robots over); worst robots:"
@@ -306,7 +306,7 @@ def assert_formation(
         frac = float(np.mean(dist < tol)) if len(ids) else 0.0
         if not frac >= on_boundary_fraction:
             off = np.flatnonzero(~(dist < tol))
-            local = off[np.argsort(-dist[off], kind="stable")][:WORST]
+            local = _worst_first(off, dist)
             problems.append(
                 f"on_boundary_fraction: {frac:.4g} < {on_boundary_fraction:.4g} "
                 f"({len(off)} of {len(ids)} robots farther than {tol:g} m from ∂S); worst robots:"
@@ -364,3 +364,8 @@ def _edges_problems(result: Result, threshold: float) -> list[str]:
             f"and ({q[j, 0]:.4f}, {q[j, 1]:.4f})"
         )
     return lines
+
+
+def _worst_first(indices: np.ndarray, dist: np.ndarray) -> np.ndarray:
+    """The (at most WORST) indices with the largest distance to ∂S, worst first."""
+    return indices[np.argsort(-dist[indices], kind="stable")][:WORST]
