@@ -70,6 +70,8 @@ class Result:
         store: the trajectory store the per-frame arrays are read from (they are then
             `storeread.FrameArray`s, indexed like numpy arrays and read a chunk at a time),
             or None when they are numpy arrays in memory.
+        directory: where the result was last saved or loaded from (None: only in memory);
+            its video is what a notebook shows.
     """
 
     scenario: Scenario
@@ -89,6 +91,13 @@ class Result:
     masses: np.ndarray | None = None
     headings: Any = None
     store: Path | None = None
+    directory: Path | None = field(default=None, compare=False, repr=False)
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: final figure, metrics table, the saved video (`notebook`)."""
+        from swarm_pymunk.notebook import result_html
+
+        return result_html(self)
 
     @property
     def n_robots(self) -> int:
@@ -151,6 +160,7 @@ class Result:
         manifest.pop("writing", None)
         manifest.setdefault("package", "swarm_pymunk")
         resultdir.write_manifest(out, manifest)
+        self.directory = out
         return out
 
     @classmethod
@@ -174,11 +184,14 @@ class Result:
         manifest = resultdir.read_manifest(src)
         files = manifest.get("files")
         if manifest.get("status") == "running":
-            return load_killed(cls, src, manifest)
-        if isinstance(files, dict) and NPZ in files and STORE not in files:
-            return _load_npz(cls, src, manifest)
-        resultdir.verify(src, manifest, (*resultdir.DATA_FILES, resultdir.LEDGER))
-        return load_stored(cls, src, manifest)
+            result = load_killed(cls, src, manifest)
+        elif isinstance(files, dict) and NPZ in files and STORE not in files:
+            result = _load_npz(cls, src, manifest)
+        else:
+            resultdir.verify(src, manifest, (*resultdir.DATA_FILES, resultdir.LEDGER))
+            result = load_stored(cls, src, manifest)
+        result.directory = src
+        return result
 
 
 def _same_path(a: Path | None, b: Path) -> bool:

@@ -27,6 +27,10 @@ HEAVY = ("pymunk", "imageio", "matplotlib")
 
 PURE = (
     "actuation.py",
+    "atlas/analysis.py",
+    "atlas/design.py",
+    "autorange.py",
+    "sweep/effects.py",
     "clock.py",
     "control.py",
     "drive.py",
