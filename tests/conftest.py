@@ -12,6 +12,19 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """One fresh disk cache of fitted shapes per test session, shared with the subprocesses.
+
+    Fresh, so that every fit is computed at least once per session; shared, so that the
+    commands the tests run do not refit what an earlier test fitted (swarm_pymunk.diskcache).
+    """
+    import tempfile
+
+    os.environ["SWARM_PYMUNK_CACHE"] = tempfile.mkdtemp(prefix="swarm-pymunk-cache-")
+
+
 SCENARIOS = ROOT / "scenarios"
 NOT_SCENARIOS = ("sweeps",)
 """Directories of scenarios/ that hold other files (sweep specs), not scenarios."""
@@ -41,6 +54,12 @@ SCENARIO_FILES: dict[str, float | None] = {
     "paper/fig7-GRASP.yaml": 30.0,  # of 80 s; G -> R -> A (switches at 11.5 s, 26 s)
     "shapes/image-mask.yaml": 10.0,  # of 30 s
     "shapes/your-text.yaml": 10.0,  # of 40 s
+    # range: auto showcases (one letter each, 55 robots): the spreading, not the end
+    "showcase/grasp-G.yaml": 10.0,  # of 60 s
+    "showcase/grasp-R.yaml": 10.0,
+    "showcase/grasp-A.yaml": 10.0,
+    "showcase/grasp-S.yaml": 10.0,
+    "showcase/grasp-P.yaml": 10.0,
 }
 """Every shipped scenario (path relative to scenarios/) -> the duration, s, its regression
 golden runs for (None: the file's own). The one list every scenario test is driven from;

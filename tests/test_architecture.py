@@ -27,6 +27,10 @@ HEAVY = ("pymunk", "imageio", "matplotlib")
 
 PURE = (
     "actuation.py",
+    "atlas/analysis.py",
+    "atlas/design.py",
+    "autorange.py",
+    "sweep/effects.py",
     "clock.py",
     "control.py",
     "drive.py",
@@ -57,8 +61,9 @@ PURE = (
 )
 """The math modules and the pure parts of the loop (paths relative to the package)."""
 
-PURE_MAY_IMPORT = ("errors.py", "result.py", "schema/")
-"""What pure modules may import from the package besides each other (no engine, no I/O)."""
+PURE_MAY_IMPORT = ("errors.py", "result.py", "schema/", "diskcache.py")
+"""What pure modules may import from the package besides each other (no engine, no heavy
+I/O library; `diskcache` stores computed numpy arrays, bit for bit, and changes no result)."""
 
 INPUT_READERS = {
     "shapes/text.py": "font outlines come from matplotlib's TextPath (DESIGN.md §1)",
