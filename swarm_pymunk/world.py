@@ -93,28 +93,13 @@ class World:
         self.space.damping = math.exp(-phys.ground_drag)
         self.space.collision_slop = phys.collision_slop
         self.n = len(positions)
-        self.bodies: list[pymunk.Body] = []
         robot_filter = (
             pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
         )
         angles = np.zeros(self.n) if headings is None else np.asarray(headings, dtype=float)
         diffdrive = isinstance(scenario.robots.model, DiffDriveModel)
-        shapes = []
-        rows = zip(
-            masses.tolist(),
-            radii.tolist(),
-            positions.tolist(),
-            angles.tolist(),
-            frictions.tolist(),
-            elasticities.tolist(),
-            strict=True,
-        )
-        for m, r, xy, angle, mu, e in rows:  # setup only
-            body, shape = _robot(m, r, xy, angle, robot_filter, diffdrive)
-            shape.friction = mu
-            shape.elasticity = e
-            self.bodies.append(body)
-            shapes.append(shape)
+        rows = (masses, radii, positions, angles, frictions, elasticities)
+        self.bodies, shapes = _robots(rows, robot_filter, diffdrive)
         self.space.add(*self.bodies)  # robot order: the batch records' order
         self.space.add(*[shapes[k] for k in insertion_order(self.n).tolist()])
         self.static_shapes: list[pymunk.Shape] = []
@@ -288,6 +273,33 @@ def insertion_order(n: int) -> np.ndarray:
     if n <= SHUFFLED_ABOVE:
         return np.arange(n)
     return np.random.default_rng(0x5EED).permutation(n)
+
+
+def _robots(
+    rows: tuple[np.ndarray, ...], group: pymunk.ShapeFilter, turns: bool
+) -> tuple[list[pymunk.Body], list[pymunk.Circle]]:
+    """Bodies and shapes of the robots, in robot order (setup only).
+
+    `rows`: (N,) masses (kg), radii (m), (N, 2) positions (m), (N,) headings (rad),
+    frictions and elasticities.
+    """
+    bodies, shapes = [], []
+    masses, radii, positions, angles, frictions, elasticities = rows
+    for m, r, xy, angle, mu, e in zip(
+        masses.tolist(),
+        radii.tolist(),
+        positions.tolist(),
+        angles.tolist(),
+        frictions.tolist(),
+        elasticities.tolist(),
+        strict=True,
+    ):
+        body, shape = _robot(m, r, xy, angle, group, turns)
+        shape.friction = mu
+        shape.elasticity = e
+        bodies.append(body)
+        shapes.append(shape)
+    return bodies, shapes
 
 
 def _robot(
