@@ -32,11 +32,14 @@ def test_in_the_crowd_friction_and_elasticity_both_act() -> None:
         and r.overrides["robots.elasticity"] in (0.0, 0.9)
     ]
     rows = [run_one(r, RunOptions(success=spec.success)) for r in runs]
-    assert len(rows) == 4 and all(r["contacts"] > 500 for r in rows)
+    assert len(rows) == 4 and all(r["contacts"] > 0 for r in rows)  # every crowd touches
     assert effect_notes(rows, spec.swept_keys) == {}  # both acted in every matched group
     by = {(r["robots.friction"], r["robots.elasticity"]): r for r in rows}
-    assert by[2.0, 0.0]["boundary_error_mean"] > by[0.0, 0.0]["boundary_error_mean"]
-    assert by[0.0, 0.9]["contacts"] > 2 * by[0.0, 0.0]["contacts"]
+    assert by[0.0, 0.0]["contacts"] > 500  # frictionless robots slide past, touching often
+    # grip jams the crowd off ∂S (and its robots stay touching: fewer new contacts)
+    assert by[2.0, 0.0]["boundary_error_mean"] > 2 * by[0.0, 0.0]["boundary_error_mean"]
+    for mu in (0.0, 2.0):  # bouncy robots touch again and again, with or without grip
+        assert by[mu, 0.9]["contacts"] > 2 * by[mu, 0.0]["contacts"]
 
 
 def _shortened(run, duration: float = 0.3):
