@@ -26,8 +26,9 @@ def pytest_configure(config: pytest.Config) -> None:
 
 
 SCENARIOS = ROOT / "scenarios"
-NOT_SCENARIOS = ("sweeps",)
-"""Directories of scenarios/ that hold other files (sweep specs), not scenarios."""
+NOT_SCENARIOS = ("sweeps", "scale")
+"""Directories of scenarios/ that the scenario tests leave out: sweep specs, and the scale
+scenarios (100,000 robots; tests/test_scale.py runs them at a small N)."""
 
 SCENARIO_FILES: dict[str, float | None] = {
     # analytic shapes: past convergence where that comes early, else long enough to spread
