@@ -22,7 +22,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 _OFFSET = np.int64(1 << 30)
 
@@ -310,147 +310,116 @@ def pair_law(repulsion: RepulsionParams | None, proximity: ProximityParams | Non
     )
 
 
-# long: robot i's whole pair sum; one body keeps numba from copying records per robot
-@njit(cache=True, inline="always")
-def _robot_terms(
-    i, q, alive, sensing, law, near_ptr, near_idx, graph_ptr, graph_idx, c2, want_energy, acc, tally
+# long: the whole pair sum of a range of robots, the law's fields as locals (one loop body)
+@njit(cache=True)
+def _pair_range(
+    lo, hi, q, alive, sensing, law, near_ptr, near_idx, graph_ptr, graph_idx, c2, want_energy, acc
 ):
-    """Robot i's pair sum into acc[i]; tally += [rep clips, prox clips, min d², energy].
+    """Robots lo..hi−1's pair sums into acc; [rep clips, prox clips, min d², energy] (4,).
 
-    The energy is added to tally[3] pair by pair (so a serial pass sums in pair order).
+    The energy is summed pair by pair in pair order. Tallies are scalars and the law's
+    fields locals, so that numba keeps them in registers (read from the record, or summed
+    into an array, inside the loop, the pass was 10× slower at 1,000 robots).
     """
     r2max = sensing.range * sensing.range
-    delta, k1, gain1, floor1 = law.delta, law.k1, law.gain1, law.floor1
-    xi = q[i, 0]
-    yi = q[i, 1]
-    ax = 0.0
-    ay = 0.0
-    if law.rep_on:
-        for p in range(near_ptr[i], near_ptr[i + 1]):
-            j = near_idx[p]
-            rx = xi - q[j, 0]
-            ry = yi - q[j, 1]
-            d2 = rx * rx + ry * ry
-            if d2 >= c2 or d2 >= r2max:
-                continue
-            if d2 < tally[2]:
-                tally[2] = d2
-            if want_energy and j > i and d2 < delta * delta:
-                rc = max(math.sqrt(d2), floor1)
-                g = gain1 * _ipow(1.0 / rc, k1)
-                if law.smooth1:
-                    g = g - law.value1 + law.slope1 * (rc - delta)
-                tally[3] += g
-            seen, rx, ry = _sense(rx, ry, i, j, sensing)
-            if not seen:
-                continue
-            r = math.sqrt(rx * rx + ry * ry)
-            if r >= delta:
-                continue
-            ux, uy = _unit(rx, ry, r, i, j)
-            if r < floor1:
-                tally[0] += 1.0
-            rc = max(r, floor1)
-            mag = gain1 * k1 * _ipow(1.0 / rc, k1 + 1) - law.slope1
-            ax += mag * ux
-            ay += mag * uy
-    if law.prox_on:
-        eps, k2, gain2, floor2 = law.eps, law.k2, law.gain2, law.floor2
-        inner = eps - law.band
-        for e in range(graph_ptr[i], graph_ptr[i + 1]):
-            j = graph_idx[e]
-            if not alive[j]:
-                continue
-            rx = xi - q[j, 0]
-            ry = yi - q[j, 1]
-            if rx * rx + ry * ry >= r2max:
-                continue
-            seen, rx, ry = _sense(rx, ry, i, j, sensing)
-            if not seen:
-                continue
-            r = math.sqrt(rx * rx + ry * ry)
-            if r < inner:
-                continue
-            ux, uy = _unit(rx, ry, r, i, j)
-            gap = eps - r
-            if gap < floor2:
-                tally[1] += 1.0
-            gc = max(gap, floor2)
-            mag = gain2 * k2 * _ipow(1.0 / gc, k2 + 1) - law.slope2
-            ax -= mag * ux
-            ay -= mag * uy
-    acc[i, 0] = ax
-    acc[i, 1] = ay
-
-
-PARALLEL_FROM = 20_000
-"""From this many robots on, the pair sum runs on all cores (numba threads)."""
-
-_CHUNK = 2048
+    rep_on, delta, k1, gain1, floor1 = law.rep_on, law.delta, law.k1, law.gain1, law.floor1
+    smooth1, slope1, value1 = law.smooth1, law.slope1, law.value1
+    prox_on, eps, k2, gain2, floor2 = law.prox_on, law.eps, law.k2, law.gain2, law.floor2
+    slope2 = law.slope2
+    inner = eps - law.band
+    rep_clips = 0
+    prox_clips = 0
+    min_d2 = np.inf
+    energy = 0.0
+    for i in range(lo, hi):
+        if not alive[i]:
+            continue
+        xi = q[i, 0]
+        yi = q[i, 1]
+        ax = 0.0
+        ay = 0.0
+        if rep_on:
+            for p in range(near_ptr[i], near_ptr[i + 1]):
+                j = near_idx[p]
+                rx = xi - q[j, 0]
+                ry = yi - q[j, 1]
+                d2 = rx * rx + ry * ry
+                if d2 >= c2 or d2 >= r2max:
+                    continue
+                if d2 < min_d2:
+                    min_d2 = d2
+                if want_energy and j > i and d2 < delta * delta:
+                    rc = max(math.sqrt(d2), floor1)
+                    g = gain1 * _ipow(1.0 / rc, k1)
+                    if smooth1:
+                        g = g - value1 + slope1 * (rc - delta)
+                    energy += g
+                seen, rx, ry = _sense(rx, ry, i, j, sensing)
+                if not seen:
+                    continue
+                r = math.sqrt(rx * rx + ry * ry)
+                if r >= delta:
+                    continue
+                ux, uy = _unit(rx, ry, r, i, j)
+                if r < floor1:
+                    rep_clips += 1
+                rc = max(r, floor1)
+                mag = gain1 * k1 * _ipow(1.0 / rc, k1 + 1) - slope1
+                ax += mag * ux
+                ay += mag * uy
+        if prox_on:
+            for e in range(graph_ptr[i], graph_ptr[i + 1]):
+                j = graph_idx[e]
+                if not alive[j]:
+                    continue
+                rx = xi - q[j, 0]
+                ry = yi - q[j, 1]
+                if rx * rx + ry * ry >= r2max:
+                    continue
+                seen, rx, ry = _sense(rx, ry, i, j, sensing)
+                if not seen:
+                    continue
+                r = math.sqrt(rx * rx + ry * ry)
+                if r < inner:
+                    continue
+                ux, uy = _unit(rx, ry, r, i, j)
+                gap = eps - r
+                if gap < floor2:
+                    prox_clips += 1
+                gc = max(gap, floor2)
+                mag = gain2 * k2 * _ipow(1.0 / gc, k2 + 1) - slope2
+                ax -= mag * ux
+                ay -= mag * uy
+        acc[i, 0] = ax
+        acc[i, 1] = ay
+    out = np.empty(4)
+    out[0] = rep_clips
+    out[1] = prox_clips
+    out[2] = min_d2
+    out[3] = energy
+    return out
 
 
 @njit(cache=True)
 def _pair_serial(
     q, alive, sensing, law, near_ptr, near_idx, graph_ptr, graph_idx, c2, want_energy, acc
 ):
-    tally = np.zeros(4)
-    tally[2] = np.inf
-    for i in range(q.shape[0]):
-        if alive[i]:
-            _robot_terms(
-                i,
-                q,
-                alive,
-                sensing,
-                law,
-                near_ptr,
-                near_idx,
-                graph_ptr,
-                graph_idx,
-                c2,
-                want_energy,
-                acc,
-                tally,
-            )
-    return tally
-
-
-@njit(cache=True, parallel=True)
-def _pair_parallel(
-    q, alive, sensing, law, near_ptr, near_idx, graph_ptr, graph_idx, c2, want_energy, acc
-):
-    """`_pair_serial` over fixed chunks of robots on all cores; chunk tallies summed in order."""
-    n = q.shape[0]
-    chunks = -(-n // _CHUNK)
-    tallies = np.zeros((chunks, 4))
-    for c in prange(chunks):
-        tally = tallies[c]
-        tally[2] = np.inf
-        for i in range(c * _CHUNK, min(n, (c + 1) * _CHUNK)):
-            if alive[i]:
-                _robot_terms(
-                    i,
-                    q,
-                    alive,
-                    sensing,
-                    law,
-                    near_ptr,
-                    near_idx,
-                    graph_ptr,
-                    graph_idx,
-                    c2,
-                    want_energy,
-                    acc,
-                    tally,
-                )
-    out = np.zeros(4)
-    out[2] = np.inf
-    for c in range(chunks):
-        out[0] += tallies[c, 0]
-        out[1] += tallies[c, 1]
-        out[2] = min(out[2], tallies[c, 2])
-        out[3] += tallies[c, 3]
-    return out
+    """Every living robot's pair sum in index order; [rep clips, prox clips, min d², energy]."""
+    return _pair_range(
+        0,
+        q.shape[0],
+        q,
+        alive,
+        sensing,
+        law,
+        near_ptr,
+        near_idx,
+        graph_ptr,
+        graph_idx,
+        c2,
+        want_energy,
+        acc,
+    )
 
 
 def pair_accelerations(q, alive, sensing, repulsion, near, cell, proximity, graph, want_energy):  # noqa: ANN001, ANN201 - the kernel's records
@@ -472,9 +441,9 @@ def pair_accelerations(q, alive, sensing, repulsion, near, cell, proximity, grap
     as `Sensor` does. Returns a `PairSums`: acceleration (N, 2) −Σ_j ∇_i g_ij, m/s²; the
     pairs clipped at each floor; the smallest true distance below `cell` between robots
     (inf when none, or without repulsion), m; and the repulsion energy (0 unless asked).
-    From `PARALLEL_FROM` robots on the robots are split into fixed chunks run on all
-    cores: every robot's sum is the same; the energy is summed chunk by chunk (another
-    rounding, the same whatever the number of threads).
+    One thread at every size: on a 2-core machine shared with other work, a numba
+    parallel pass (prange over chunks) was 5-12× slower than this serial one at 100,000
+    robots (a thread waits for a core), and 1.9 ms serial is a tenth of a Chipmunk step.
     """
     return pair_sums(
         q, alive, sensing, pair_law(repulsion, proximity), near, graph, cell, want_energy
@@ -493,8 +462,7 @@ def pair_sums(q, alive, sensing, law, near, graph, cell, want_energy):  # noqa: 
         law = law._replace(prox_on=law.prox_on and graph is not None)
     near_ptr, near_idx = (near.ptr, near.idx) if law.rep_on else (_NONE, _NONE)
     graph_ptr, graph_idx = (graph.ptr, graph.idx) if law.prox_on else (_NONE, _NONE)
-    kernel = _pair_parallel if n >= PARALLEL_FROM else _pair_serial
-    t = kernel(
+    t = _pair_serial(
         q,
         alive,
         sensing,

@@ -32,7 +32,7 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 if TYPE_CHECKING:
     from swarm_pymunk.shapes.base import Shape
@@ -100,8 +100,7 @@ class BoundaryCurves:
             hint = self._hint = np.zeros(len(q), dtype=np.int64)
         d = np.empty(len(q))
         foot = np.empty_like(q)
-        nearest = _distances_parallel if len(q) >= PARALLEL_FROM else _distances_into
-        nearest(q, self.a, self.b, self.boxes, hint, d, foot)
+        _distances_into(q, self.a, self.b, self.boxes, hint, d, foot)
         if self.shape is None or not len(q):
             return d
         # the foot on the nearest chord, moved onto ∂S: |q − p| is a distance to a point of
@@ -266,12 +265,6 @@ def _nearest(q, a, b, box, hint, i, stack, d, foot):
     foot[i, 1] = ay + t * uy
 
 
-PARALLEL_FROM = 20_000
-"""From this many points on, distances are computed on all cores (numba threads)."""
-
-_CHUNK = 1024
-
-
 @njit(cache=True)
 def _distances_into(q, a, b, box, hint, d, foot):
     """Exact distance d (N,) from each q to the nearest segment (a_i, b_i), by branch and bound.
@@ -283,16 +276,6 @@ def _distances_into(q, a, b, box, hint, d, foot):
     stack = np.empty(128, dtype=np.int64)
     for i in range(q.shape[0]):
         _nearest(q, a, b, box, hint, i, stack, d, foot)
-
-
-@njit(cache=True, parallel=True)
-def _distances_parallel(q, a, b, box, hint, d, foot):
-    """`_distances_into` over chunks of points on all cores (each point's result is the same)."""
-    n = q.shape[0]
-    for c in prange(-(-n // _CHUNK)):
-        stack = np.empty(128, dtype=np.int64)
-        for i in range(c * _CHUNK, min(n, (c + 1) * _CHUNK)):
-            _nearest(q, a, b, box, hint, i, stack, d, foot)
 
 
 def _distances(q, a, b, box, hint):  # noqa: ANN001, ANN202 - the kernel's arrays
