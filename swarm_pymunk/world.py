@@ -22,6 +22,7 @@ import pymunk.batch as batch
 
 from swarm_pymunk.drive import DriveParams, Wrench
 from swarm_pymunk.drive_kernels import wheel_wrench
+from swarm_pymunk.io_kernels import unpack_pose
 from swarm_pymunk.schema.scenario import (
     BoxObstacle,
     CircleObstacle,
@@ -55,6 +56,11 @@ def _columns(fields: batch.BodyFields) -> tuple[int, dict[batch.BodyFields, slic
 
 
 _POSE_STRIDE, _POSE_COLS = _columns(_POSE)
+_STATE_STRIDE, _STATE_COLS = _columns(_STATE)
+_POSE_FIRST = np.array(
+    [_POSE_COLS[f].start for f in (_F.POSITION, _F.VELOCITY, _F.ANGLE, _F.ANGULAR_VELOCITY)]
+)  # first columns for io_kernels.unpack_pose
+_STATE_FIRST = np.array([_STATE_COLS[_F.POSITION].start, _STATE_COLS[_F.VELOCITY].start, -1, -1])
 _WRENCH_STRIDE, _WRENCH_COLS = _columns(_WRENCH)
 
 
@@ -100,6 +106,8 @@ class World:
         diffdrive = isinstance(scenario.robots.model, DiffDriveModel)
         rows = (masses, radii, positions, angles, frictions, elasticities)
         self.bodies, shapes = _robots(rows, robot_filter, diffdrive)
+        self._turns = diffdrive  # point robots never turn: θ stays `angles`, ω = 0
+        self._angles = angles.copy()
         self.space.add(*self.bodies)  # robot order: the batch records' order
         self.space.add(*[shapes[k] for k in insertion_order(self.n).tolist()])
         self.static_shapes: list[pymunk.Shape] = []
@@ -159,15 +167,7 @@ class World:
 
     def read_state(self, q: np.ndarray, v: np.ndarray) -> None:
         """Fill q and v (N, 2) with positions (m) and velocities (m/s) of living robots."""
-        self._io.clear()
-        batch.get_space_bodies(self.space, _STATE, self._io)
-        rows = np.frombuffer(self._io.float_buf(), dtype=np.float64).reshape(-1, 4)[: self._k]
-        if self._identity:
-            q[:] = rows[:, 0:2]
-            v[:] = rows[:, 2:4]
-        else:
-            q[self._order] = rows[:, 0:2]
-            v[self._order] = rows[:, 2:4]
+        self.read_pose(q, v, self.theta, self.omega)
 
     def write_forces(self, force: np.ndarray) -> None:
         """Apply forces (N, 2), N, to living robots for the next step (Chipmunk resets them)."""
@@ -177,17 +177,19 @@ class World:
     def read_pose(self, q: np.ndarray, v: np.ndarray, theta: np.ndarray, omega: np.ndarray):
         """Fill q, v (N, 2) (m, m/s) and θ, ω (N,) (rad, rad/s) of living robots, one batch call.
 
-        θ is Chipmunk's unwrapped body angle (it keeps counting past ±π).
+        θ is Chipmunk's unwrapped body angle (it keeps counting past ±π). Point robots never
+        turn (infinite moment): only positions and velocities are read, θ is their start
+        heading and ω = 0, as Chipmunk holds them.
         """
         self._io.clear()
-        batch.get_space_bodies(self.space, _POSE, self._io)
-        rows = np.frombuffer(self._io.float_buf(), dtype=np.float64).reshape(-1, _POSE_STRIDE)
-        rows = rows[: self._k]
-        where = slice(None) if self._identity else self._order
-        q[where] = rows[:, _POSE_COLS[_F.POSITION]]
-        v[where] = rows[:, _POSE_COLS[_F.VELOCITY]]
-        theta[where] = rows[:, _POSE_COLS[_F.ANGLE]][:, 0]
-        omega[where] = rows[:, _POSE_COLS[_F.ANGULAR_VELOCITY]][:, 0]
+        fields, stride, first = (
+            (_POSE, _POSE_STRIDE, _POSE_FIRST)
+            if self._turns
+            else (_STATE, _STATE_STRIDE, _STATE_FIRST)
+        )
+        batch.get_space_bodies(self.space, fields, self._io)
+        rows = np.frombuffer(self._io.float_buf(), dtype=np.float64).reshape(-1, stride)
+        unpack_pose(rows, self._order, first, self._angles, q, v, theta, omega)
 
     def write_wrench(self, force: np.ndarray, torque: np.ndarray) -> None:
         """Apply forces (N, 2), N, and torques (N,), N·m, to living robots for the next step."""
