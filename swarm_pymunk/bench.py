@@ -11,7 +11,10 @@ drive; diff-drive robots), in one process:
         control every physics step;
     (c) the same with control every 4 physics steps;
 
-and a breakdown of (b) by stage. Figures are returned as a dict (JSON-ready); `bench_lines`
+and a breakdown of (b) by stage. This swarm is calm (robots start on the star); a second
+case, converging (point robots from a uniform box beside the star at 5 m/s, crowding onto
+∂S, Verlet lists rebuilt every ~10 steps), is measured the same way up to 10,000 robots.
+Figures are returned as a dict (JSON-ready); `bench_lines`
 formats them for the command to print. Runs are built through `sim.build_loop`, the force
 log of (a) by a world wrapper: nothing in the loop knows it is being measured.
 """
@@ -19,6 +22,8 @@ log of (a) by a world wrapper: nothing in the loop knows it is being measured.
 from __future__ import annotations
 
 import gc
+import math
+import os
 import platform
 import time
 import tracemalloc
@@ -46,27 +51,44 @@ def bench_scenario(
     steps: int = 200,
     backend: str = "numba",
     model: str = "point",
+    case: str = "calm",
 ) -> Scenario:
-    """fig4e's law on N robots near a star of mean radius 14·N/40 m (constant spacing)."""
+    """fig4e's law on N robots, R0 = 14·N/40 m (constant spacing), in one of two `CASES`.
+
+    calm: robots start near the star (±0.3 m). converging: robots start uniform in a square
+    box (4 m² per robot) 2 m beyond the tip of the star's right lobe and head for ∂S at a
+    drive top speed of 5 m/s (23 times the default), so the swarm crowds onto ∂S and the
+    Verlet lists are rebuilt every ~10 steps; G_d is a spanning tree of the start (a path in
+    robot order would start with edges beyond ε).
+    """
     r0 = 14.0 * n / 40.0
     rng = np.random.default_rng(n)
-    theta = np.linspace(0, 2 * np.pi, n, endpoint=False) + rng.uniform(-0.2, 0.2, n) * (
-        2 * np.pi / n
-    )
-    rad = r0 * (1 + 0.2 * np.cos(5 * theta)) + rng.uniform(-0.3, 0.3, n)
-    xy = np.column_stack([rad * np.cos(theta), rad * np.sin(theta)])
+    graph = "path"
+    robots: dict[str, Any] = {"count": n, "radius": 0.3, "model": MODELS[model]}
+    if case == "calm":
+        theta = np.linspace(0, 2 * np.pi, n, endpoint=False) + rng.uniform(-0.2, 0.2, n) * (
+            2 * np.pi / n
+        )
+        rad = r0 * (1 + 0.2 * np.cos(5 * theta)) + rng.uniform(-0.3, 0.3, n)
+        xy = np.column_stack([rad * np.cos(theta), rad * np.sin(theta)])
+        robots["start"] = {"kind": "positions", "xy": xy.tolist()}
+    elif case == "converging":
+        side = 2.0 * math.sqrt(n)
+        x0 = 1.2 * r0 + 2.0
+        robots["start"] = {"kind": "uniform", "box": [x0, -side / 2, x0 + side, side / 2]}
+        robots["model"] = {**MODELS[model], "max_speed": 5.0}
+        if model == "diffdrive":
+            robots["model"] = {**MODELS[model], "max_wheel_speed": 5.0}
+        graph = "tree"
+    else:
+        raise ValueError(f"unknown bench case {case!r} (one of {CASES})")
     dt = 0.01
     return load_scenario(
         {
-            "name": f"bench-{model}-{n}",
+            "name": f"bench-{case}-{model}-{n}",
             "duration": steps * dt,
             "physics": {"dt": dt},
-            "robots": {
-                "count": n,
-                "radius": 0.3,
-                "model": MODELS[model],
-                "start": {"kind": "positions", "xy": xy.tolist()},
-            },
+            "robots": robots,
             "shape": {"kind": "star", "radius": r0, "amplitude": 0.2, "lobes": 5},
             "control": {
                 "period": period_steps * dt,
@@ -78,12 +100,16 @@ def bench_scenario(
                         "range": 10.0,
                         "band": 5.0,
                         "exponent": 4,
-                        "graph": "path",
+                        "graph": graph,
                     },
                 ],
             },
         }
     )
+
+
+CASES = ("calm", "converging")
+"""The bench's swarms (`bench_scenario`)."""
 
 
 class ForceLog:
@@ -201,35 +227,51 @@ def stage_breakdown(scenario: Scenario) -> dict[str, float]:
     return {k: 1e3 * v / clock.n_steps for k, v in stages.items()}
 
 
+CONVERGING_UP_TO = 10_000
+"""The converging case runs for sizes up to this (point robots; its start alone is 40 s at
+100,000)."""
+
+
 def run_bench(
     sizes: tuple[int, ...] = (100, 1000, 10000), models: tuple[str, ...] = tuple(MODELS)
 ) -> dict[str, Any]:
-    """Measure (a), (b), (c) and the stage breakdown for each robot model and N."""
+    """Measure (a), (b), (c) and the stage breakdown: each robot model and N, calm.
+
+    Then the converging case with point robots, for sizes up to `CONVERGING_UP_TO`.
+    """
     rows = []
     for model in models:
         for n in sizes:
             rows.append(bench_row(n, model))
+    for n in sizes:
+        if n <= CONVERGING_UP_TO:
+            rows.append(bench_row(n, "point", case="converging"))
     from swarm_pymunk.world import engine_versions
 
     machine = {
         "python": platform.python_version(),
         "platform": platform.platform(),
         "processor": platform.processor() or platform.machine(),
+        "load_average": os.getloadavg(),
         **engine_versions(),
     }
     return {"machine": machine, "rows": rows}
 
 
-def bench_row(n: int, model: str = "point") -> dict[str, Any]:
-    """One row of `run_bench`: N robots of one model."""
+def bench_row(n: int, model: str = "point", case: str = "calm") -> dict[str, Any]:
+    """One row of `run_bench`: N robots of one model in one case."""
+    import resource
+
     steps = max(100, min(2000, 200_000 // n))
-    sb = bench_scenario(n, steps=steps, model=model)
-    sc = bench_scenario(n, steps=steps, period_steps=4, model=model)
+    sb = bench_scenario(n, steps=steps, model=model, case=case)
+    sc = bench_scenario(n, steps=steps, period_steps=4, model=model, case=case)
     b, mem, log = time_full(sb)
     a = time_bare(sb, log)
     c, _, _ = time_full(sc)
+    stages = stage_breakdown(bench_scenario(n, steps=max(50, steps // 2), model=model, case=case))
     return {
         "model": model,
+        "case": case,
         "n": n,
         "steps": steps,
         "bare_ms": 1e3 * a,
@@ -241,7 +283,8 @@ def bench_row(n: int, model: str = "point") -> dict[str, Any]:
         "robot_steps_per_s": n / b,
         "realtime_factor": 0.01 / b,
         "peak_traced_mb": mem,
-        "stages_ms": stage_breakdown(bench_scenario(n, steps=max(50, steps // 2), model=model)),
+        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "stages_ms": stages,
     }
 
 
@@ -250,11 +293,13 @@ def bench_lines(report: dict[str, Any]) -> list[str]:
     lines = []
     for row in report["rows"]:
         lines.append(
-            f"{row.get('model', 'point'):>9} N={row['n']:>6}  bare {row['bare_ms']:.3f} ms  "
+            f"{row.get('case', 'calm'):>10} {row.get('model', 'point'):>9} N={row['n']:>6}  "
+            f"bare {row['bare_ms']:.3f} ms  "
             f"full {row['full_ms']:.3f} ms (b/a {row['ratio_b_a']:.2f})  every-4 "
             f"{row['full_every4_ms']:.3f} ms (c/a {row['ratio_c_a']:.2f})  "
             f"{row['robot_steps_per_s']:.3g} robot-steps/s  "
-            f"RTF {row['realtime_factor']:.1f}x  peak {row['peak_traced_mb']:.1f} MB"
+            f"RTF {row['realtime_factor']:.2g}x  peak {row['peak_traced_mb']:.1f} MB traced, "
+            f"{row.get('peak_rss_mb', 0.0):.0f} MB RSS"
         )
         stages = row["stages_ms"]
         lines.append(

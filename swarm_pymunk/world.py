@@ -78,6 +78,9 @@ class World:
         radii, masses, frictions, elasticities: (N,) per-robot values (m, kg, -, -).
         headings: (N,) start headings, rad (default 0: facing +x); they matter to diffdrive
             robots; point robots never turn (their drive holds the heading: infinite moment).
+        threads: Chipmunk's threaded solver (`Space(threaded=True)`, `threads`) for
+            `benchmarks/bench_threads.py` only: with 2 threads the same run gives different
+            trajectories from run to run (README, Performance), so no scenario key sets it.
     """
 
     def __init__(
@@ -89,11 +92,13 @@ class World:
         frictions: np.ndarray,
         elasticities: np.ndarray,
         headings: np.ndarray | None = None,
+        *,
+        threads: int = 1,
     ):
         phys = scenario.physics
         self.dt = phys.dt
-        self.space = pymunk.Space(threaded=False)
-        self.space.threads = 1
+        self.space = pymunk.Space(threaded=threads > 1)
+        self.space.threads = threads
         self.space.iterations = phys.iterations
         self.space.gravity = (0.0, 0.0)
         self.space.damping = math.exp(-phys.ground_drag)
