@@ -156,6 +156,7 @@ class Run:
     scenario: Scenario
     setup: Setup
     loop: Loop
+    setup_time: float | None = None  # s from the start of `simulate` to the first step
 
 
 WorldFactory = Callable[[Scenario, Setup], Any]
@@ -278,6 +279,7 @@ def simulate(
         except Exception as exc:  # e.g. the engine refuses a value: a failed run with no frame
             reason = f"{type(exc).__name__}: {exc}"
             return _not_started(scenario, setup, reason, time.perf_counter() - wall0)
+        run.setup_time = time.perf_counter() - wall0
         return run_to_result(run, progress=progress, wall0=wall0)
     finally:
         if recorder is not None:
@@ -386,7 +388,7 @@ def _result(run: Run, status: str, reason: str, wall: float) -> Result:
         status=status,
         reason=reason,
         events=run.loop.timeline.log,
-        manifest=_manifest(run.scenario, wall),
+        manifest=_manifest(run.scenario, wall, run.setup_time),
         store=store,
     )
 
@@ -468,7 +470,8 @@ def _progress_bar(scenario: Scenario, progress: bool) -> Any:
     return ProgressBar(scenario.name, scenario.n_steps, scenario.physics.dt)
 
 
-def _manifest(scenario: Scenario, wall: float) -> dict[str, Any]:
+def _manifest(scenario: Scenario, wall: float, setup: float | None = None) -> dict[str, Any]:
+    """The run's provenance; `setup`: seconds of draws, checks and wiring before the first step."""
     import datetime
 
     from swarm_pymunk import __version__
@@ -483,6 +486,7 @@ def _manifest(scenario: Scenario, wall: float) -> dict[str, Any]:
         "seed": scenario.seed,
         "name": scenario.name,
         "wall_time": wall,
+        **({"setup_time": setup} if setup is not None else {}),
         "created": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
         "git": _git_describe(),
     }

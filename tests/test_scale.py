@@ -50,6 +50,7 @@ def test_the_scale_file_runs_end_to_end_with_video_at_400_robots(tmp_path):
     assert p.returncode == 0, p.stderr
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["status"] == "completed"
+    assert 0 < manifest["setup_time"] < manifest["wall_time"]  # draws, checks, wiring: before
     assert manifest["files"]["trajectory.zarr"]["frames"] == 11  # t = 0, 0.1, ..., 1.0 s
     assert (out / "video.mp4").stat().st_size > 1000
     metrics = json.loads((out / "metrics.json").read_text())

@@ -176,10 +176,11 @@ def _onto_curve(q, foot, p, d, slack):
 
 
 def _hierarchy(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Boxes (2P − 1, 4) of a complete binary tree over leaves of LEAF segments, heap order.
+    """Nodes (2P − 1, 9) of a complete binary tree over leaves of LEAF segments, heap order.
 
     Node k has children 2k + 1 and 2k + 2; leaf j (segments j·LEAF ...) is node P − 1 + j.
-    Empty leaves (padding) have an inverted box that no point is near.
+    Columns 0-3: the node's box [x0, y0, x1, y1]; empty leaves (padding) have an inverted box
+    that no point is near. Columns 4-8: its capsule (`_capsules`).
     """
     n_leaves = -(-len(a) // LEAF)
     p = 1 << max(int(math.ceil(math.log2(max(n_leaves, 1)))), 0)
@@ -196,7 +197,63 @@ def _hierarchy(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         parent[:, :2] = np.minimum(c[0::2, :2], c[1::2, :2])
         parent[:, 2:] = np.maximum(c[0::2, 2:], c[1::2, 2:])
         levels.append(parent)
-    return np.ascontiguousarray(np.concatenate(levels[::-1]))
+    boxes = np.concatenate(levels[::-1])
+    return np.ascontiguousarray(np.hstack([boxes, _capsules(a, b, p)]))
+
+
+@njit(cache=True)
+def _capsules(a, b, p):  # noqa: ANN001, ANN202 - the kernel's arrays
+    """Each node's capsule (2P − 1, 5): [sx, sy, ex, ey, r], r < 0 for an empty node.
+
+    The segment from the start of the node's first chord to the end of its last, and r the
+    largest distance of the node's chord ends from it: every chord of the node lies within r
+    of that segment (the capsule is convex), so a point's distance to the segment minus r
+    bounds its distance to any of the node's chords from below. Far from ∂S this bound is
+    far tighter than the box's (a box beside the nearest chord is as near as the chord).
+    """
+    n_seg = a.shape[0]
+    out = np.empty((2 * p - 1, 5))
+    for k in range(2 * p - 1):
+        depth = 0
+        while (1 << (depth + 1)) - 1 <= k:
+            depth += 1
+        span = (p >> depth) * LEAF
+        s0 = (k - ((1 << depth) - 1)) * span
+        s1 = min(s0 + span, n_seg)
+        if s0 >= s1:
+            out[k, :4] = 0.0
+            out[k, 4] = -1.0
+            continue
+        sx, sy, ex, ey = a[s0, 0], a[s0, 1], b[s1 - 1, 0], b[s1 - 1, 1]
+        r2 = 0.0
+        for s in range(s0, s1):
+            r2 = max(r2, _segment_d2(sx, sy, ex, ey, a[s, 0], a[s, 1]))
+            r2 = max(r2, _segment_d2(sx, sy, ex, ey, b[s, 0], b[s, 1]))
+        out[k, 0] = sx
+        out[k, 1] = sy
+        out[k, 2] = ex
+        out[k, 3] = ey
+        out[k, 4] = math.sqrt(r2)
+    return out
+
+
+@njit(cache=True, inline="always")
+def _capsule_d2(box, k, x, y):
+    """A lower bound of the squared distance from (x, y) to node k's chords (0: none known).
+
+    Less a margin far above rounding (1e-9 of the coordinates' size, at least 1 nm), so that
+    it never exceeds a chord's computed `_segment_d2`: pruning on it never skips a chord
+    that the boxes alone would have let improve the bound (the same nearest chord, bit for bit).
+    """
+    r = box[k, 8]
+    if r < 0.0:
+        return 0.0
+    sx, sy, ex, ey = box[k, 4], box[k, 5], box[k, 6], box[k, 7]
+    margin = 1e-9 * (1.0 + abs(x) + abs(y) + abs(sx) + abs(sy) + abs(ex) + abs(ey))
+    gap = math.sqrt(_segment_d2(sx, sy, ex, ey, x, y)) - r - margin
+    if gap <= 0.0:
+        return 0.0
+    return gap * gap
 
 
 @njit(cache=True, inline="always")
@@ -234,7 +291,7 @@ def _nearest(q, a, b, box, hint, i, stack, d, foot):
     while top >= 0:
         k = stack[top]
         top -= 1
-        if _box_d2(box, k, x, y) >= best:
+        if _box_d2(box, k, x, y) >= best or _capsule_d2(box, k, x, y) >= best:
             continue
         if k >= first_leaf:
             s0 = (k - first_leaf) * LEAF
