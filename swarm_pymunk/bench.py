@@ -62,30 +62,11 @@ def bench_scenario(
     robot order would start with edges beyond ε).
     """
     r0 = 14.0 * n / 40.0
-    rng = np.random.default_rng(n)
-    graph = "path"
-    robots: dict[str, Any] = {"count": n, "radius": 0.3, "model": MODELS[model]}
-    if case == "calm":
-        theta = np.linspace(0, 2 * np.pi, n, endpoint=False) + rng.uniform(-0.2, 0.2, n) * (
-            2 * np.pi / n
-        )
-        rad = r0 * (1 + 0.2 * np.cos(5 * theta)) + rng.uniform(-0.3, 0.3, n)
-        xy = np.column_stack([rad * np.cos(theta), rad * np.sin(theta)])
-        robots["start"] = {"kind": "positions", "xy": xy.tolist()}
-    elif case == "converging":
-        side = 2.0 * math.sqrt(n)
-        x0 = 1.2 * r0 + 2.0
-        robots["start"] = {"kind": "uniform", "box": [x0, -side / 2, x0 + side, side / 2]}
-        robots["model"] = {**MODELS[model], "max_speed": 5.0}
-        if model == "diffdrive":
-            robots["model"] = {**MODELS[model], "max_wheel_speed": 5.0}
-        graph = "tree"
-    else:
-        raise ValueError(f"unknown bench case {case!r} (one of {CASES})")
+    robots, graph = _bench_robots(n, r0, model, case)
     dt = 0.01
     return load_scenario(
         {
-            "name": f"bench-{case}-{model}-{n}",
+            "name": f"bench-{model}-{n}" if case == "calm" else f"bench-{case}-{model}-{n}",
             "duration": steps * dt,
             "physics": {"dt": dt},
             "robots": robots,
@@ -110,6 +91,28 @@ def bench_scenario(
 
 CASES = ("calm", "converging")
 """The bench's swarms (`bench_scenario`)."""
+
+
+def _bench_robots(n: int, r0: float, model: str, case: str) -> tuple[dict[str, Any], str]:
+    """The `robots` block of `bench_scenario` and its G_d kind."""
+    rng = np.random.default_rng(n)
+    robots: dict[str, Any] = {"count": n, "radius": 0.3, "model": MODELS[model]}
+    if case == "calm":
+        theta = np.linspace(0, 2 * np.pi, n, endpoint=False) + rng.uniform(-0.2, 0.2, n) * (
+            2 * np.pi / n
+        )
+        rad = r0 * (1 + 0.2 * np.cos(5 * theta)) + rng.uniform(-0.3, 0.3, n)
+        xy = np.column_stack([rad * np.cos(theta), rad * np.sin(theta)])
+        robots["start"] = {"kind": "positions", "xy": xy.tolist()}
+        return robots, "path"
+    if case == "converging":
+        side = 2.0 * math.sqrt(n)
+        x0 = 1.2 * r0 + 2.0
+        robots["start"] = {"kind": "uniform", "box": [x0, -side / 2, x0 + side, side / 2]}
+        fast = {"max_wheel_speed": 5.0} if model == "diffdrive" else {"max_speed": 5.0}
+        robots["model"] = {**MODELS[model], **fast}
+        return robots, "tree"
+    raise ValueError(f"unknown bench case {case!r} (one of {CASES})")
 
 
 class ForceLog:

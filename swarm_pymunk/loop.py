@@ -22,7 +22,8 @@ import numpy as np
 from swarm_pymunk.actuation import Drive
 from swarm_pymunk.clock import Clock
 from swarm_pymunk.control import ControlLaw, ControlOutput, proximity_energy
-from swarm_pymunk.metrics import Tally, energy, frame_series, min_pair_distance
+from swarm_pymunk.kernels import min_pair_distance
+from swarm_pymunk.metrics import Tally, energy, frame_series
 from swarm_pymunk.recorder import Frame, FrameSink
 from swarm_pymunk.shapes.base import Shape, boundary_distance
 from swarm_pymunk.state import TickState
@@ -112,6 +113,8 @@ class Loop:
         self.force = np.zeros_like(state.q)  # the actuator force of the last step, N
         self.depth = 0.0  # deepest contact overlap since the last frame, m
         self.removed = not state.alive.all()  # a robot was removed (cache of state.alive)
+        self._nearest = math.inf  # the last frame's nearest pair distance, m
+        self._cells: np.ndarray | None = None  # the cell order of its search
 
     @property
     def t(self) -> float:
@@ -227,7 +230,9 @@ class Loop:
             e += obstacle.energy
         nearest = pairs.min_distance if qc is q else math.inf
         if not math.isfinite(nearest):  # exact only below the reach of the pair search
-            nearest = min_pair_distance(qa)
+            guess = 1.5 * self._nearest if math.isfinite(self._nearest) else 1.0
+            nearest, self._cells = min_pair_distance(qa, guess, self._cells)
+        self._nearest = nearest
         self.tally.min_separation = min(self.tally.min_separation, nearest)
         depth, self.depth = self.depth, 0.0
         self.tally.max_penetration = max(self.tally.max_penetration, depth)
