@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from swarm_pymunk import obstacle_kernels, obstacles
-from swarm_pymunk.kernels import ProximityParams, RepulsionParams
+from swarm_pymunk.kernels import ProximityParams, RepulsionParams, shape_command
 from swarm_pymunk.limits import DelayLine, self_estimate
 from swarm_pymunk.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
 from swarm_pymunk.schema.scenario import Control, Proximity, Repulsion
@@ -260,7 +260,8 @@ class ControlLaw:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """S (N,), ∇s (N, 2) and −k_s ∇f − c v (N, 2) at positions q, velocities v."""
         s, grad_s = shape.evaluate(q)
-        return s, grad_s, (-2.0 * self.shape_gain) * s[:, None] * grad_s - self.damping * v
+        v = np.asarray(v, dtype=float)
+        return s, grad_s, shape_command(s, grad_s, v, self.shape_gain, self.damping)
 
     def command(
         self,

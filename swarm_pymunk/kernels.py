@@ -542,3 +542,20 @@ def min_pair_distance(
         if best < h * h or h > span:
             return math.sqrt(best), order
         h *= 4.0
+
+
+@njit(cache=True)
+def shape_command(s, grad_s, v, shape_gain, damping):  # noqa: ANN001, ANN201 - arrays
+    """−2 k_s s ∇s − c v (N, 2) for s (N,), ∇s (N, 2), v (N, 2): eq. 3's shape and damping.
+
+    One pass, the same operations in the same order as the numpy expression
+    `(-2 k_s) * s[:, None] * ∇s − c * v` (so the same values bit for bit).
+    """
+    n = s.shape[0]
+    out = np.empty((n, 2))
+    a = -2.0 * shape_gain
+    for i in range(n):
+        f = a * s[i]
+        out[i, 0] = f * grad_s[i, 0] - damping * v[i, 0]
+        out[i, 1] = f * grad_s[i, 1] - damping * v[i, 1]
+    return out
