@@ -39,9 +39,15 @@ from swarm_pymunk.sim import Setup, build_loop, make_world, simulate
 MODELS = {
     "point": {"kind": "point"},
     "diffdrive": {"kind": "diffdrive"},
+    "ideal": {"kind": "point", "max_speed": None, "wheel_friction": None},
 }
-"""Robot models the benchmark runs: point robots with the default (real) drive, and
-diff-drive TurtleBot3 Burgers (the model's defaults)."""
+"""Robot models the benchmark knows: point robots with the default (real) drive, diff-drive
+TurtleBot3 Burgers (the model's defaults), and ideal points (the paper's double integrator:
+the held force, no per-step state read; the only model before robot models existed, so the
+one to compare with older commits)."""
+
+BENCH_MODELS = ("point", "diffdrive")
+"""The models `run_bench` measures by default."""
 
 
 def bench_scenario(
@@ -236,7 +242,7 @@ CONVERGING_UP_TO = 10_000
 
 
 def run_bench(
-    sizes: tuple[int, ...] = (100, 1000, 10000), models: tuple[str, ...] = tuple(MODELS)
+    sizes: tuple[int, ...] = (100, 1000, 10000), models: tuple[str, ...] = BENCH_MODELS
 ) -> dict[str, Any]:
     """Measure (a), (b), (c) and the stage breakdown: each robot model and N, calm.
 
