@@ -317,9 +317,9 @@ def _pair_range(
 ):
     """Robots lo..hi−1's pair sums into acc; [rep clips, prox clips, min d², energy] (4,).
 
-    The energy is summed pair by pair in pair order. Tallies are scalars and the law's
-    fields locals, so that numba keeps them in registers (read from the record, or summed
-    into an array, inside the loop, the pass was 10× slower at 1,000 robots).
+    The energy is summed pair by pair in pair order (main's single-pass kernel's order:
+    the same sums bit for bit). Tallies are scalars and the law's fields locals, so that
+    numba can keep them in registers.
     """
     r2max = sensing.range * sensing.range
     rep_on, delta, k1, gain1, floor1 = law.rep_on, law.delta, law.k1, law.gain1, law.floor1
