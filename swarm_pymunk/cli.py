@@ -23,7 +23,7 @@ from swarm_pymunk.errors import InputError, RunError, ScenarioWarning
 EXAMPLES = {
     "run": """examples:
   swarm-pymunk run scenarios/paper/fig4e-star-both.yaml
-  swarm-pymunk run scenarios/paper/fig4c-star-repulsion.yaml --set robots.mass=2 --video gif
+  swarm-pymunk run scenarios/paper/fig4c-star-repulsion.yaml --set robots.mass=2 --set robots.nominal_mass=1 --video gif
   swarm-pymunk run my.yaml --out renders/try1 --set control.interactions.0.range=3 --quiet
   swarm-pymunk run long.yaml --memory-limit 16G""",
     "check": """examples:

@@ -22,6 +22,8 @@ def pytest_configure(config: pytest.Config) -> None:
     """
     import tempfile
 
+    if "PYTEST_XDIST_WORKER" in os.environ and "SWARM_PYMUNK_CACHE" in os.environ:
+        return  # a pytest-xdist worker: its controller made the session's cache
     os.environ["SWARM_PYMUNK_CACHE"] = tempfile.mkdtemp(prefix="swarm-pymunk-cache-")
 
 

@@ -35,14 +35,25 @@ def _value(f: Factor, v: float) -> str:
 
 
 def _context(f: Factor, result: AtlasResult) -> str:
-    """' at μ = 0.5': the nominal of the factor `f` interacts with most, or of friction."""
+    """' at μ = 0.5': the nominal of the factor `f` interacts with most, or of friction.
+
+    Contact friction is named only where it is in play at the nominal: it acted on its
+    ladder, and its ladder did not have to switch collisions on (ideal points have none).
+    """
     partner = None
     for p in result.pairs:
         if p.interaction > 0 and f.name in (p.a.name, p.b.name):
             partner = p.b if p.a.name == f.name else p.a
             break
     if partner is None:
-        partner = next((fr.factor for fr in result.factors if fr.factor.name == "friction"), None)
+        partner = next(
+            (
+                fr.factor
+                for fr in result.factors
+                if fr.factor.name == "friction" and not fr.no_effect and not fr.factor.context
+            ),
+            None,
+        )
     if partner is None or partner.name == f.name:
         return ""
     return f" at {short(partner)} = {partner.level_name(partner.nominal)}"
