@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import traceback
 import warnings
@@ -69,6 +70,19 @@ def _positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
     return value
+
+
+_SCHEDULER = re.compile(r"(?:(?:tcp|tls|ws|wss|ucx)://)?\[?[\w.:-]+?\]?:(\d{1,5})|inproc://\S+")
+
+
+def _scheduler(text: str) -> str:
+    """'local', or a Dask scheduler address with its port: tcp://host:8786, host:8786."""
+    match = _SCHEDULER.fullmatch(text)
+    if text != "local" and not (match and (match[1] is None or 0 < int(match[1]) < 65536)):
+        raise argparse.ArgumentTypeError(
+            f"expected 'local' or a scheduler address such as tcp://host:8786, got {text!r}"
+        )
+    return text
 
 
 def _fps(text: str) -> float:
@@ -163,6 +177,7 @@ def _add_sweep(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
     sweep.add_argument("--workers", type=_positive_int, help="parallel runs (default: CPU count)")
     sweep.add_argument(
         "--scheduler",
+        type=_scheduler,
         help="'local' (a Dask LocalCluster) or a Dask scheduler address tcp://host:port",
     )
     sweep.add_argument("--out", help="store directory (default: renders/sweeps/<sweep name>/)")
@@ -176,7 +191,7 @@ def _add_atlas(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
     atlas.add_argument("--quick", action="store_true", help="fewer levels and seeds (minutes)")
     atlas.add_argument("--out", help="output directory (default: renders/atlas/<scenario name>/)")
     atlas.add_argument("--workers", type=_positive_int, help="parallel runs (default: CPU count)")
-    atlas.add_argument("--scheduler", help="'local' (a Dask LocalCluster) or tcp://host:port")
+    atlas.add_argument("--scheduler", type=_scheduler, help="'local' (a Dask LocalCluster) or tcp://host:port")
     atlas.add_argument("--no-videos", action="store_true", help="skip the best and worst videos")
     atlas.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_memory_limit(atlas)

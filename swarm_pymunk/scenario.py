@@ -61,6 +61,13 @@ def _load_raw(path: Path, seen: tuple[Path, ...] = ()) -> tuple[dict[str, Any], 
         raise ScenarioError(
             "", f"expected a mapping of keys at the top level, got {type(data).__name__}", 1, source
         )
+    if "parameters" in data:  # no scenario has this key; every sweep file does
+        raise ScenarioError(
+            "parameters",
+            "a sweep file's key: this is a sweep, run it with 'swarm-pymunk sweep FILE'",
+            lines.get(("parameters",)),
+            source,
+        )
     _absolute_paths(data, here.parent)
     base = data.pop("base", None)
     if base is None:

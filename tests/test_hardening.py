@@ -446,6 +446,26 @@ def _(d):
     return ["sweep", sweep_file(d), "--workers", "0"]
 
 
+@case("sweep-scheduler-without-port", 2, "--scheduler: expected 'local' or a scheduler address")
+def _(d):
+    return ["sweep", sweep_file(d), "--scheduler", "bogus"]
+
+
+@case("atlas-scheduler-bad-port", 2, "--scheduler: expected 'local' or a scheduler address")
+def _(d):
+    return ["atlas", scenario(d), "--quick", "--scheduler", "tcp://127.0.0.1:99999"]
+
+
+@case("atlas-given-a-sweep-file", 2, "this is a sweep, run it with 'swarm-pymunk sweep")
+def _(d):
+    return ["atlas", sweep_file(d), "--quick"]
+
+
+@case("sweep-given-a-scenario", 2, "this is a scenario file: run it with 'swarm-pymunk run'")
+def _(d):
+    return ["sweep", scenario(d)]
+
+
 # 8. damaged inputs to render and sweeps ----------------------------------------------------
 
 

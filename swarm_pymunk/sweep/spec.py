@@ -350,6 +350,11 @@ def load_sweep(
     for key in data:
         if key not in SweepSpec.model_fields:
             hint = did_you_mean(key, SweepSpec.model_fields)
+            if key in ("robots", "shape", "control", "physics") and "parameters" not in data:
+                hint = (
+                    "; this is a scenario file: run it with 'swarm-pymunk run', study its "
+                    "robustness with 'swarm-pymunk atlas', or sweep it from a sweep file's base:"
+                )
             raise SweepError(str(key), f"unknown key{hint}", lines.get((key,)), source)
     if isinstance(data.get("base"), str) and not os.path.isabs(data["base"]):
         data["base"] = str((root / data["base"]).resolve())
