@@ -24,7 +24,8 @@ from swarm_pymunk.errors import InputError, RunError, ScenarioWarning
 EXAMPLES = {
     "run": """examples:
   swarm-pymunk run scenarios/paper/fig4e-star-both.yaml
-  swarm-pymunk run scenarios/paper/fig4c-star-repulsion.yaml --set robots.mass=2 --set robots.nominal_mass=1 --video gif
+  swarm-pymunk run scenarios/paper/fig4c-star-repulsion.yaml --video gif \\
+      --set robots.mass=2 --set robots.nominal_mass=1
   swarm-pymunk run my.yaml --out renders/try1 --set control.interactions.0.range=3 --quiet
   swarm-pymunk run long.yaml --memory-limit 16G""",
     "check": """examples:
@@ -191,7 +192,9 @@ def _add_atlas(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
     atlas.add_argument("--quick", action="store_true", help="fewer levels and seeds (minutes)")
     atlas.add_argument("--out", help="output directory (default: renders/atlas/<scenario name>/)")
     atlas.add_argument("--workers", type=_positive_int, help="parallel runs (default: CPU count)")
-    atlas.add_argument("--scheduler", type=_scheduler, help="'local' (a Dask LocalCluster) or tcp://host:port")
+    atlas.add_argument(
+        "--scheduler", type=_scheduler, help="'local' (a Dask LocalCluster) or tcp://host:port"
+    )
     atlas.add_argument("--no-videos", action="store_true", help="skip the best and worst videos")
     atlas.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_memory_limit(atlas)
