@@ -83,8 +83,8 @@ class Hud:
             f"φ_S = {num(st.phi)}",
             f"∂S error max {num(st.error_max)} m, mean {num(st.error_mean)} m",
         ]
-        if self.keys:  # a blank cell before "on" and "off" holds the colour key
-            items.append(f" on ∂S {st.on:<{d}}   off {st.alive - st.on:<{d}}")
+        if self.keys:  # two blank cells before "on" and "off": the colour key, a gap
+            items.append(f"  on ∂S {st.on:<{d}}    off {st.alive - st.on:<{d}}")
         if self.targets > 1:
             items.append(f"target {st.target + 1}/{self.targets}")
         return items
@@ -120,14 +120,14 @@ class Hud:
             self._draw_keys(canvas)
 
     def _draw_keys(self, canvas: Canvas) -> None:
-        """Colour discs in the blank cells before "on" and "off"."""
+        """Colour discs in the first of the two blank cells before "on" and "off"."""
         s, g = self.style, self.glyphs
         key = len(self.budgets) - 1 - (self.targets > 1)
         row = next(r for r, line in enumerate(self.lines) if key in line)
         line = self.lines[row]
         col = sum(self.budgets[i] + len(_SEP) for i in line[: line.index(key)])
-        on_cell = col  # the item starts with the blank cell before "on"
-        off_cell = col + self._items(HudState(0, self.n, 0, 0, 0, 0, 0))[key].index("off") - 1
+        on_cell = col  # the item starts with the two blank cells before "on"
+        off_cell = col + self._items(HudState(0, self.n, 0, 0, 0, 0, 0))[key].index("off") - 2
         cy = self.pad + (row + 0.55) * g.cell_h
         xs = [self.left + (c + 0.5) * g.cell_w for c in (on_cell, off_cell)]
         centres = np.array([[xs[0], cy], [xs[1], cy]])
