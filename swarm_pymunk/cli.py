@@ -401,17 +401,11 @@ def _write_outputs(result: Any, out: Path, video: str, *, quiet: bool) -> tuple[
 
 
 def _summary(result: Any, out: Path, written: list[Path]) -> None:
+    from swarm_pymunk.metrics import HEADLINE_METRICS
+
     m = result.metrics
     print(f"{result.status}: {result.scenario.name} -> {out}/")
-    for key in (
-        "boundary_error_max",
-        "on_boundary_fraction",
-        "coverage",
-        "min_separation",
-        "converged_time",
-        "contacts",
-        "wall_time",
-    ):
+    for key in HEADLINE_METRICS:
         print(f"  {key}: {m.get(key)}")
     for path in written:
         print(f"  wrote {path}")

@@ -46,6 +46,18 @@ FINAL_METRICS = (
 )
 """Final metrics of DESIGN.md §4, in table order."""
 
+HEADLINE_METRICS = (
+    "boundary_error_max",
+    "on_boundary_fraction",
+    "coverage",
+    "min_separation",
+    "converged_time",
+    "contacts",
+    "energy_final",
+    "wall_time",
+)
+"""The final metrics a run's summary shows: the command's lines, a notebook's table."""
+
 COVERAGE_RADIUS = 0.75
 """`coverage` counts ∂S within this many times L/N of a robot (L: boundary length, N: robots)."""
 

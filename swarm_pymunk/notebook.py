@@ -21,6 +21,8 @@ import re
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from swarm_pymunk.metrics import HEADLINE_METRICS
+
 if TYPE_CHECKING:
     from swarm_pymunk.result import Result
 
@@ -28,17 +30,6 @@ __all__ = ["VIDEO_MAX", "load_table", "markdown_html", "result_html"]
 
 VIDEO_MAX = 20_000_000
 """Largest video embedded in a notebook, bytes (a larger one is linked)."""
-
-_METRICS = (
-    "boundary_error_max",
-    "on_boundary_fraction",
-    "coverage",
-    "min_separation",
-    "converged_time",
-    "contacts",
-    "energy_final",
-    "wall_time",
-)
 
 
 def _uri(data: bytes, mime: str) -> str:
@@ -62,8 +53,8 @@ def result_html(result: Result, *, figure: bool = True) -> str:
     ]
     if figure and len(result.times):
         parts.append(_final_png(result))
-    keys = [k for k in _METRICS if k in result.metrics]
-    keys += sorted(k for k in result.metrics if k not in _METRICS)
+    keys = [k for k in HEADLINE_METRICS if k in result.metrics]
+    keys += sorted(k for k in result.metrics if k not in HEADLINE_METRICS)
     rows = "".join(
         f"<tr><td>{html.escape(k)}</td><td>{html.escape(_value(result.metrics[k]))}</td></tr>"
         for k in keys
