@@ -31,16 +31,16 @@ from swarm_pymunk.world import World
 RESULTS = Path(__file__).resolve().parent / "results" / "threads.json"
 
 
-def world_with(threads: int):  # noqa: ANN201 - a sim.WorldFactory
+def world_with(threads: int):
     """A world factory: `world.World` with Chipmunk's solver on `threads` threads."""
 
-    def make(sc, s):  # noqa: ANN001, ANN202
+    def make(sc, s):
         return World(sc, s.start, s.radii, s.masses, s.frictions, s.elasticities, threads=threads)
 
     return make
 
 
-def replay(scenario, forces: list[np.ndarray], threads: int) -> float:  # noqa: ANN001
+def replay(scenario, forces: list[np.ndarray], threads: int) -> float:
     """Seconds per step: the forces written and stepped on a fresh world."""
     world = build_loop(scenario, world=world_with(threads)).loop.world
     t0 = time.perf_counter()
@@ -56,7 +56,7 @@ def bare_steps(n: int, repeats: int) -> dict[str, float]:
     sc = bench_scenario(n, steps=steps)
     logged: list[ForceLog] = []
 
-    def logging(sc_, s):  # noqa: ANN001, ANN202
+    def logging(sc_, s):
         logged.append(ForceLog(world_with(1)(sc_, s)))
         return logged[-1]
 
@@ -68,7 +68,7 @@ def bare_steps(n: int, repeats: int) -> dict[str, float]:
     return {"n": n, "steps": steps, "one_ms": 1e3 * best[1], "two_ms": 1e3 * best[2]}
 
 
-def crowd(n: int, steps: int = 200):  # noqa: ANN201
+def crowd(n: int, steps: int = 200):
     """The packed crowd: N robots 0.61 m apart pulled into a 5 m circle, no interactions."""
     return load_scenario(
         {

@@ -30,7 +30,7 @@ from swarm_pymunk.sim import build_loop
 
 
 @njit(cache=True)
-def _nothing(x):  # noqa: ANN001, ANN202
+def _nothing(x):
     return x
 
 
@@ -39,7 +39,7 @@ class _Empty:
         """A method that does nothing."""
 
 
-def best_us(fn, repeats: int) -> float:  # noqa: ANN001
+def best_us(fn, repeats: int) -> float:
     """Microseconds per call of fn(), best of 5 blocks of `repeats` calls."""
     fn()
     best = float("inf")

@@ -30,7 +30,7 @@ def _per_robot(x: np.ndarray | float, n: int) -> np.ndarray:
 
 
 @njit(cache=True)
-def _govern(force, v, mass, dt, max_speed, cap, damping, out):  # noqa: ANN001, ANN202 - numba
+def _govern(force, v, mass, dt, max_speed, cap, damping, out):
     vmax2 = max_speed * max_speed
     for i in range(force.shape[0]):
         m = mass[i]
@@ -66,14 +66,14 @@ def speed_governor(
 
 
 @njit(cache=True, inline="always")
-def _motor(cmd, speed, f_max, slope, relax):  # noqa: ANN001, ANN202 - numba
+def _motor(cmd, speed, f_max, slope, relax):
     hi = min(max((f_max - slope * speed) / relax, -f_max), f_max)
     lo = min(max((-f_max - slope * speed) / relax, -f_max), f_max)
     return min(max(cmd, lo), hi)
 
 
 @njit(cache=True)
-def _wrench(cmd, theta, v, omega, mass, inertia, params, dt, gravity, damping, out):  # noqa: ANN001, ANN202
+def _wrench(cmd, theta, v, omega, mass, inertia, params, dt, gravity, damping, out):
     b, f_max, v_max, mu = params
     slope = f_max / v_max
     skid = np.zeros(theta.shape[0], dtype=np.bool_)
@@ -141,7 +141,7 @@ def wheel_wrench(
 
 
 @njit(cache=True)
-def _commands(u, theta, v, omega, mass, inertia, b, L, period, damping, out):  # noqa: ANN001, ANN202
+def _commands(u, theta, v, omega, mass, inertia, b, L, period, damping, out):
     for i in range(theta.shape[0]):
         c, s = math.cos(theta[i]), math.sin(theta[i])
         v_h = v[i, 0] * c + v[i, 1] * s
@@ -192,7 +192,7 @@ def wheel_commands(
 
 
 @njit(cache=True)
-def _points(q, v, theta, omega, L, p, pd):  # noqa: ANN001, ANN202 - numba
+def _points(q, v, theta, omega, L, p, pd):
     for i in range(theta.shape[0]):
         c, s = math.cos(theta[i]), math.sin(theta[i])
         p[i, 0], p[i, 1] = q[i, 0] + L * c, q[i, 1] + L * s

@@ -12,7 +12,7 @@ from numba import njit
 
 
 @njit(cache=True)
-def unpack_pose(rows, order, cols, angle0, q, v, theta, omega):  # noqa: ANN001, ANN201 - arrays
+def unpack_pose(rows, order, cols, angle0, q, v, theta, omega):
     """Fill q, v (N, 2) and θ, ω (N,) of robots order[k] from records rows (K, stride).
 
     cols: (4,) int64 first columns of position, velocity, angle and angular velocity; an

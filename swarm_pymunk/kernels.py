@@ -422,7 +422,7 @@ def _pair_serial(
     )
 
 
-def pair_accelerations(q, alive, sensing, repulsion, near, cell, proximity, graph, want_energy):  # noqa: ANN001, ANN201 - the kernel's records
+def pair_accelerations(q, alive, sensing, repulsion, near, cell, proximity, graph, want_energy):
     """Pair terms of eq. 3 for every living robot, sensing included, in one pass.
 
     Args:
@@ -453,7 +453,7 @@ def pair_accelerations(q, alive, sensing, repulsion, near, cell, proximity, grap
 _NONE = np.zeros(1, dtype=np.int64)
 
 
-def pair_sums(q, alive, sensing, law, near, graph, cell, want_energy):  # noqa: ANN001, ANN201 - the kernel's records
+def pair_sums(q, alive, sensing, law, near, graph, cell, want_energy):
     """`pair_accelerations` with the laws already flattened (`pair_law`): one kernel call."""
     n = q.shape[0]
     acc = np.zeros((n, 2))
@@ -545,7 +545,7 @@ def min_pair_distance(
 
 
 @njit(cache=True)
-def shape_command(s, grad_s, v, shape_gain, damping):  # noqa: ANN001, ANN201 - arrays
+def shape_command(s, grad_s, v, shape_gain, damping):
     """−2 k_s s ∇s − c v (N, 2) for s (N,), ∇s (N, 2), v (N, 2): eq. 3's shape and damping.
 
     One pass, the same operations in the same order as the numpy expression

@@ -40,14 +40,14 @@ def pack(surfaces: Surfaces) -> tuple[np.ndarray, ...]:
 
 
 @njit(cache=True, inline="always")
-def _far(x, y, bounds, k, reach):  # noqa: ANN001, ANN202 - numba
+def _far(x, y, bounds, k, reach):
     dx, dy = x - bounds[k, 0], y - bounds[k, 1]
     r = bounds[k, 2] + reach
     return dx * dx + dy * dy >= r * r
 
 
 @njit(cache=True)
-def _radial(x, y, cx, cy, fx, fy):  # noqa: ANN001, ANN202 - numba
+def _radial(x, y, cx, cy, fx, fy):
     dx, dy = x - cx, y - cy
     r = math.sqrt(dx * dx + dy * dy)
     if r > 0.0:
@@ -56,7 +56,7 @@ def _radial(x, y, cx, cy, fx, fy):  # noqa: ANN001, ANN202 - numba
 
 
 @njit(cache=True)
-def _polygon(x, y, xy, lo, hi):  # noqa: ANN001, ANN202 - numba
+def _polygon(x, y, xy, lo, hi):
     best, bx, by = math.inf, 1.0, 0.0  # nearest edge point, outside
     top, tx, ty = -math.inf, 1.0, 0.0  # largest edge height, inside
     for v in range(lo, hi):
@@ -81,7 +81,7 @@ def _polygon(x, y, xy, lo, hi):  # noqa: ANN001, ANN202 - numba
 
 
 @njit(cache=True)
-def _row(x, y, circles, segments, xy, start, walls, bounds, reach, d, normal):  # noqa: ANN001, ANN202
+def _row(x, y, circles, segments, xy, start, walls, bounds, reach, d, normal):
     """Distances d (K,) and normals (K, 2) of the point (x, y), in the order of `Surfaces`.
 
     d = inf for a surface whose bounding circle lies `reach` or more away.
@@ -123,7 +123,7 @@ def _row(x, y, circles, segments, xy, start, walls, bounds, reach, d, normal):  
 
 
 @njit(cache=True)
-def surface_distances(q, circles, segments, xy, start, walls, bounds, reach, d, normal):  # noqa: ANN001, ANN201
+def surface_distances(q, circles, segments, xy, start, walls, bounds, reach, d, normal):
     """Fill d (N, K) and normal (N, K, 2) as `obstacles.signed_distances` does.
 
     inf where a bounding circle is `reach` or more away (reach = inf computes all).
@@ -133,7 +133,7 @@ def surface_distances(q, circles, segments, xy, start, walls, bounds, reach, d, 
 
 
 @njit(cache=True)
-def _push(q, circles, segments, xy, start, walls, bounds, law, u):  # noqa: ANN001, ANN202
+def _push(q, circles, segments, xy, start, walls, bounds, law, u):
     reach, k, gain, smooth, floor = law
     k = int(k)
     energy, clips = 0.0, 0

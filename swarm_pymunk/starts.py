@@ -69,7 +69,7 @@ def _hex_cluster(
     return center + pts
 
 
-def _uniform(n: int, box, spacing: float, rng: np.random.Generator) -> np.ndarray:  # noqa: ANN001
+def _uniform(n: int, box, spacing: float, rng: np.random.Generator) -> np.ndarray:
     """Greedy rejection sampling (setup only) with a cell hash; deterministic for the rng."""
     x0, y0, x1, y1 = box
     # hexagonal packing of discs of diameter `spacing` bounds what can fit at all

@@ -205,7 +205,7 @@ class StoreWriter:  # long: one durable writer (layout, chunk groups, its thread
         self.codec = codec()
         remove_store(root)
         root.mkdir(parents=True)
-        self._ledger = open(ledger_of(root), "ab")  # noqa: SIM115 (held open: the run's lock)
+        self._ledger = open(ledger_of(root), "ab")  # held open: the run's lock
         fcntl.flock(self._ledger.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         meta = self._layout(static, series)
         self._line(

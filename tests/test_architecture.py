@@ -35,6 +35,7 @@ PURE = (
     "control.py",
     "drive.py",
     "drive_kernels.py",
+    "io_kernels.py",
     "graphs.py",
     "kernels.py",
     "limits.py",
@@ -227,3 +228,22 @@ def test_the_length_rule_itself_sees_a_long_function_and_its_reason():
     reasoned = f"# long: a table of constants\ndef f():\n{body}\n"
     for src, expected in ((bare, {"m.py::f": 71}), (reasoned, {})):
         assert _long_in("m.py", ast.parse(src), src.splitlines(), "") == expected
+
+
+def test_every_noqa_names_a_rule_the_linter_runs():
+    """A noqa comment naming a rule ruff does not select silences nothing and misleads."""
+    import re
+    import tomllib
+
+    ROOT = PACKAGE.parent
+    lint = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["ruff"]["lint"]
+    families = tuple(lint["select"])
+    stale = []
+    globs = ("swarm_pymunk/**/*.py", "tests/**/*.py", "benchmarks/*.py")
+    for path in sorted(p for g in globs for p in ROOT.glob(g)):
+        for n, line in enumerate(path.read_text().splitlines(), 1):
+            for codes in re.findall(r"# noqa: ([A-Z0-9, ]+)", line):
+                bad = [c for c in re.split(r"[, ]+", codes.strip()) if not c.startswith(families)]
+                if bad:
+                    stale.append(f"{path.relative_to(ROOT)}:{n} {bad}")
+    assert not stale, stale

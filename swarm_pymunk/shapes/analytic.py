@@ -17,7 +17,7 @@ _R_FLOOR = 1e-12  # below this distance from the centre a polar field's gradient
 
 
 @njit(cache=True)
-def _star_field(q, cx, cy, r0, amp, lobes, cos_ph, sin_ph):  # noqa: ANN001, ANN202 - numba
+def _star_field(q, cx, cy, r0, amp, lobes, cos_ph, sin_ph):
     """S and ∇s of the polar star, one pass per robot (compiled: the tick's hot path).
 
     cos(kθ + θ0) and sin(kθ + θ0) come from the k-th power of the unit vector, so there is no

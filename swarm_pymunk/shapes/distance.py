@@ -202,7 +202,7 @@ def _hierarchy(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def _capsules(a, b, p):  # noqa: ANN001, ANN202 - the kernel's arrays
+def _capsules(a, b, p):
     """Each node's capsule (2P − 1, 5): [sx, sy, ex, ey, r], r < 0 for an empty node.
 
     The segment from the start of the node's first chord to the end of its last, and r the
@@ -335,7 +335,7 @@ def _distances_into(q, a, b, box, hint, d, foot):
         _nearest(q, a, b, box, hint, i, stack, d, foot)
 
 
-def _distances(q, a, b, box, hint):  # noqa: ANN001, ANN202 - the kernel's arrays
+def _distances(q, a, b, box, hint):
     """Distances (N,) from q (N, 2) to the nearest segments (see `_distances_into`)."""
     d = np.empty(len(q))
     _distances_into(q, a, b, box, hint, d, np.empty_like(q))
