@@ -171,6 +171,22 @@ def max_displacement2(q, ref, alive):
     return out
 
 
+@njit(cache=True)
+def state_within(q, v, limit2):
+    """True when every robot's speed² ≤ limit2 (m²/s²) and every coordinate is finite.
+
+    q, v: (N, 2) positions (m) and velocities (m/s), removed robots included (they keep
+    finite stale values). A NaN speed fails the test (NaN <= x is false).
+    """
+    for i in range(q.shape[0]):
+        s2 = v[i, 0] * v[i, 0] + v[i, 1] * v[i, 1]
+        if not s2 <= limit2:
+            return False
+        if not (np.isfinite(q[i, 0]) and np.isfinite(q[i, 1])):
+            return False
+    return True
+
+
 @njit(cache=True, inline="always")
 def _unit(rx, ry, r, i, j):
     """(rx, ry) / r, or ±x by index order for coincident robots (as the numpy reference)."""

@@ -22,7 +22,7 @@ import numpy as np
 from swarm_pymunk.actuation import Drive
 from swarm_pymunk.clock import Clock
 from swarm_pymunk.control import ControlLaw, ControlOutput, proximity_energy
-from swarm_pymunk.kernels import min_pair_distance
+from swarm_pymunk.kernels import min_pair_distance, state_within
 from swarm_pymunk.metrics import Tally, energy, frame_series
 from swarm_pymunk.recorder import Frame, FrameSink
 from swarm_pymunk.shapes.base import Shape, boundary_distance
@@ -260,10 +260,10 @@ class Loop:
 def check_state(state: TickState, max_speed: float) -> None:
     """Raise BlowUp when a robot is faster than max_speed (m/s) or its state is not finite."""
     q, v = state.q, state.v
-    speed2 = v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1]  # removed robots keep finite stale values
     limit2 = max_speed * max_speed  # a float product: inf for a huge limit, never OverflowError
-    if speed2.max() <= limit2 and math.isfinite(q.sum()):
+    if state_within(q, v, limit2):  # one compiled pass; the diagnosis below only on failure
         return
+    speed2 = v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1]  # removed robots keep finite stale values
     bad = state.alive & ~(np.isfinite(speed2) & np.isfinite(q).all(axis=1) & (speed2 <= limit2))
     i = int(np.flatnonzero(bad)[0]) if bad.any() else -1
     sp = math.sqrt(speed2[i]) if np.isfinite(speed2[i]) else float("nan")

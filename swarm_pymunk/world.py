@@ -104,6 +104,7 @@ class World:
         self.space.damping = math.exp(-phys.ground_drag)
         self.space.collision_slop = phys.collision_slop
         self.n = len(positions)
+        self._robots_collide = phys.collisions
         robot_filter = (
             pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
         )
@@ -240,7 +241,13 @@ class World:
         return w
 
     def contact_depth(self) -> float:
-        """Deepest overlap among Chipmunk's contacts of the last step, m (`contact_depth`)."""
+        """Deepest overlap among Chipmunk's contacts of the last step, m (`contact_depth`).
+
+        0 without asking Chipmunk when nothing can touch: robots that do not collide with
+        each other (`physics.collisions: false`) and no obstacle or wall make no arbiters.
+        """
+        if not (self._robots_collide or self.static_shapes):
+            return 0.0
         return contact_depth(self.space, self._contact_io)
 
     def write_velocities(self, v: np.ndarray) -> None:

@@ -108,3 +108,20 @@ def test_without_robot_collisions_chipmunk_sees_only_obstacle_contacts():
     only_surfaces = deepest_overlap(start, world.radii, surfaces)
     assert only_surfaces.surface >= 0
     assert world.contact_depth() == pytest.approx(0.4, abs=1e-9)
+
+
+def test_robots_that_cannot_touch_anything_make_no_arbiters():
+    """Without robot collisions, obstacles or walls, World skips the arbiter read: Chipmunk
+    has none to give (checked by asking it anyway), so its answer is the same 0."""
+    from swarm_pymunk.world import contact_depth
+
+    xy = [[0.0, 0.0], [0.52, 0.0], [0.2, 0.5]]
+    sc = scenario(xy, collisions=False)
+    ones = np.ones(len(xy))
+    world = World(sc, np.array(xy), 0.3 * ones, ones, 0.5 * ones, 0 * ones)
+    world.step()
+    assert max_penetration(np.array(xy), world.radii) > 0.05  # the bodies do overlap
+    assert contact_depth(world.space) == 0.0 and world.contact_depth() == 0.0
+    colliding = World(scenario(xy), np.array(xy), 0.3 * ones, ones, 0.5 * ones, 0 * ones)
+    colliding.step()
+    assert colliding.contact_depth() > 0.05

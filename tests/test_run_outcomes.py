@@ -151,3 +151,28 @@ def test_the_progress_bar_counts_whole_steps_and_ends_at_100_percent():
     final = p.stderr.replace("\r", "\n").strip().splitlines()[-1]
     assert final.startswith("scenario: 100%") and "7.8/7.8 s" in final, final
     assert "TqdmWarning" not in p.stderr and "ETA -" not in p.stderr
+
+
+def test_the_compiled_state_check_agrees_with_numpy():
+    """kernels.state_within against the expression it replaced, on states that pass and fail."""
+    from swarm_pymunk.kernels import state_within
+
+    rng = np.random.default_rng(5)
+    for trial in range(200):
+        q = rng.normal(0, 10, (50, 2))
+        v = rng.normal(0, 3, (50, 2))
+        i = int(rng.integers(50))
+        match trial % 5:
+            case 1:
+                v[i] = [40.0, 0.0]  # too fast for the limit below
+            case 2:
+                q[i, 1] = np.nan
+            case 3:
+                v[i, 0] = np.inf
+            case 4:
+                q[i, 0] = -np.inf
+        limit2 = 30.0**2
+        speed2 = v[:, 0] ** 2 + v[:, 1] ** 2
+        expected = bool(speed2.max() <= limit2 and np.isfinite(q).all())
+        assert state_within(q, v, limit2) is expected
+        assert expected == (trial % 5 == 0 and speed2.max() <= limit2)
