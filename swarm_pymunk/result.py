@@ -238,7 +238,7 @@ def _load_npz(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
 
 
 def _json(obj: Any) -> str:
-    return json.dumps(obj, indent=2, sort_keys=True, default=_json_default) + "\n"
+    return json.dumps(obj, indent=2, sort_keys=True, default=resultdir.json_default) + "\n"
 
 
 def read_json(path: Path, kind: type) -> Any:
@@ -263,14 +263,6 @@ def _read_arrays(path: Path) -> dict[str, np.ndarray]:
     if missing:
         raise ResultDirError(path, f"lacks the arrays {missing}: run the scenario again")
     return arrays
-
-
-def _json_default(o: Any) -> Any:
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
 
 
 def mark_running(directory: str | os.PathLike[str], scenario: Scenario) -> None:

@@ -118,7 +118,7 @@ def fsync_dir(directory: Path) -> None:
 def write_manifest(directory: Path, manifest: dict[str, Any]) -> None:
     """Write manifest.json atomically, after fsyncing the directory's earlier renames."""
     fsync_dir(directory)
-    text = json.dumps(manifest, indent=2, sort_keys=True, default=_json_default) + "\n"
+    text = json.dumps(manifest, indent=2, sort_keys=True, default=json_default) + "\n"
     write_atomic(directory / MANIFEST, text)
     fsync_dir(directory)
 
@@ -286,7 +286,8 @@ def add_files(directory: Path, paths: Iterable[Path]) -> None:
     write_manifest(directory, dict(manifest, files=files))
 
 
-def _json_default(o: Any) -> Any:
+def json_default(o: Any) -> Any:
+    """`json.dumps` default for numpy scalars and arrays (result files)."""
     import numpy as np
 
     if isinstance(o, np.generic):

@@ -8,6 +8,7 @@ import threading
 
 import pytest
 import yaml
+from conftest import cli
 
 from swarm_pymunk import Result, load_scenario
 from swarm_pymunk.scenario import dump_scenario
@@ -19,16 +20,6 @@ SMALL = {
     "shape": {"kind": "circle", "radius": 10},
     "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
 }
-
-
-def cli(*args, cwd=None, timeout=120):
-    return subprocess.run(
-        [sys.executable, "-m", "swarm_pymunk", *args],
-        capture_output=True,
-        text=True,
-        cwd=cwd,
-        timeout=timeout,
-    )
 
 
 def write(tmp_path, data, name="s.yaml"):
