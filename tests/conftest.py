@@ -117,8 +117,13 @@ def cli_batch(
         case name -> (the finished process, the case's working directory).
     """
 
+    # The directories are made here, in this thread: pytest's temp factory is not
+    # thread-safe (its first call removes and re-creates the base directory, and two
+    # threads racing there fail with FileExistsError).
+    dirs = {name: tmp_path_factory.mktemp(name[:40].replace("/", "_")) for name in sorted(cases)}
+
     def one(name: str) -> tuple[str, tuple[subprocess.CompletedProcess, Path]]:
-        d = tmp_path_factory.mktemp(name[:40].replace("/", "_"))
+        d = dirs[name]
         made = cases[name](d)
         args, env = made if isinstance(made, tuple) else (made, None)
         return name, (cli(*args, cwd=d, env=env), d)

@@ -8,7 +8,7 @@ import threading
 
 import pytest
 import yaml
-from conftest import cli
+from conftest import cli, cli_batch
 
 from swarm_pymunk import Result, load_scenario
 from swarm_pymunk.scenario import dump_scenario
@@ -178,3 +178,24 @@ def test_console_script_is_installed():
     exe = os.path.join(os.path.dirname(sys.executable), "swarm-pymunk")
     r = subprocess.run([exe, "--help"], capture_output=True, text=True)
     assert r.returncode == 0 and "run" in r.stdout
+
+
+def test_cli_batch_uses_the_temp_factory_from_the_calling_thread_only(tmp_path_factory):
+    """pytest's temp factory is not thread-safe: its first use makes the base directory,
+    and a batch that made its directories inside worker threads failed there with
+    FileExistsError whenever it came first in a (CI worker's) session."""
+
+    class Recording:
+        def __init__(self, factory):
+            self.factory, self.threads = factory, []
+
+        def mktemp(self, name, **kw):
+            self.threads.append(threading.current_thread())
+            return self.factory.mktemp(name, **kw)
+
+    factory = Recording(tmp_path_factory)
+    cases = {f"case{i}": (lambda d: ["--version"]) for i in range(6)}
+    done = cli_batch(factory, cases, workers=6)
+    assert sorted(done) == sorted(cases)
+    assert all(r.returncode == 0 and d.is_dir() for r, d in done.values())
+    assert factory.threads == [threading.current_thread()] * len(cases)

@@ -1,11 +1,10 @@
 """Malformed scenarios: exit code 2 and one line naming the problem, never a traceback."""
 
 import copy
-import subprocess
-import sys
 
 import pytest
 import yaml
+from conftest import cli_batch
 
 from swarm_pymunk import ScenarioError, load_scenario
 
@@ -134,23 +133,15 @@ CASES = {
 @pytest.fixture(scope="module")
 def cli_results(tmp_path_factory):
     """Run every case through the real command, four subprocesses at a time."""
-    from concurrent.futures import ThreadPoolExecutor
 
-    def run(case):
-        d = tmp_path_factory.mktemp(case)
-        p = d / "bad.yaml"
-        p.write_text(CASES[case][0])
-        r = subprocess.run(
-            [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--video", "none", "--quiet"],
-            capture_output=True,
-            text=True,
-            cwd=d,
-            timeout=120,
-        )
-        return case, (r, d)
+    def case(text: str):
+        def prepare(d):
+            (d / "bad.yaml").write_text(text)
+            return ["run", str(d / "bad.yaml"), "--video", "none", "--quiet"]
 
-    with ThreadPoolExecutor(4) as pool:
-        return dict(pool.map(run, sorted(CASES)))
+        return prepare
+
+    return cli_batch(tmp_path_factory, {name: case(CASES[name][0]) for name in CASES})
 
 
 @pytest.mark.parametrize("case", sorted(CASES))
