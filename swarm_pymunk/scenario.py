@@ -358,6 +358,11 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
 
     dt = scenario.physics.dt
     if scenario.control.period is not None:
+        if scenario.control.period > scenario.duration:
+            fail(
+                ("control", "period"),
+                f"expected at most duration = {scenario.duration} s, got {scenario.control.period}",
+            )
         ratio = scenario.control.period / dt
         if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
             fail(

@@ -431,6 +431,36 @@ def _(d):
     return run(scenario(d), "--set", "robots.start={kind: ring, radius: 12, jitter: 1e300}")
 
 
+@case("control-period-beyond-the-run", 2, "control.period: expected at most duration")
+def _(d):
+    return run(scenario(d), "--set", "control.period=1e308")
+
+
+@case("dt-underflow", 2, "physics.dt")
+def _(d):
+    return run(scenario(d), "--set", "physics.dt=1e-300")
+
+
+@case("duration-beyond-the-cap", 2, "duration")
+def _(d):
+    return run(scenario(d), "--set", "duration=1e300")
+
+
+def _first_and_last_frame(d: Path) -> None:
+    from swarm_pymunk import Result
+
+    result = Result.load(d / "out")
+    assert result.status == "completed"
+    assert result.times[0] == 0.0 and result.times[-1] == pytest.approx(SMALL["duration"])
+    assert len(result.times) == 2
+
+
+@case("record-every-beyond-the-run", 0, "", _first_and_last_frame)
+def _(d):
+    """A frame interval longer than the run keeps the first and the last frame."""
+    return run(scenario(d), "--set", "record.every=1e308", "--out", str(d / "out"))
+
+
 @case("environment-error-one-line", 1, "error:")
 def _(d):
     return run(scenario(d), "--out", "/proc/swarm-pymunk-test/out")

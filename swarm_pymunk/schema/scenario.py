@@ -43,7 +43,13 @@ MAX_FPS = 240
 MAX_SIDE = 8192
 """Largest render.fps and render.size side, px (an 8192² RGBA frame is 256 MiB)."""
 
-TimeStep = number(gt=0, le=1.0)
+MIN_DT = 1e-6
+"""Smallest physics.dt, s: with MAX_DURATION, a run's step count stays an exact integer."""
+MAX_DURATION = 1e9
+"""Longest duration, s (32 years); the memory guard refuses far shorter runs that record."""
+
+TimeStep = number(ge=MIN_DT, le=1.0)
+Duration = number(gt=0, le=MAX_DURATION)
 Iterations = integer(gt=0, le=MAX_ITERATIONS)
 MaxSpeed = number(gt=0, le=MAX_SPEED)
 Exponent = integer(ge=2, le=MAX_EXPONENT)
@@ -58,7 +64,7 @@ Trails = number(ge=0, le=1e6)
 class Physics(Model):
     """The physics engine and the floor."""
 
-    dt: TimeStep = Field(0.01, description="Fixed physics step, s (at most 1).")
+    dt: TimeStep = Field(0.01, description="Fixed physics step, s (1e-6 to 1).")
     iterations: Iterations = Field(
         10, description=f"Chipmunk solver iterations per step (at most {MAX_ITERATIONS})."
     )
@@ -231,7 +237,8 @@ class Control(Model):
     """The controller of eq. 3: u = -k_s ∇f - c v - Σ ∇g."""
 
     period: PositiveFloat | None = Field(
-        None, description="Control period, s; a multiple of physics.dt; default: dt."
+        None,
+        description="Control period, s; a multiple of physics.dt, at most duration; default: dt.",
     )
     damping: PositiveFloat = Field(1.0, description="c > 0, 1/s.")
     shape_gain: PositiveFloat = Field(1.0, description="k_s (paper: 1).")
@@ -638,7 +645,9 @@ Event = Annotated[RemoveRobots | Kick, Field(discriminator="kind")]
 class Record(Model):
     """What is saved."""
 
-    every: PositiveFloat = Field(0.1, description="Seconds between saved frames.")
+    every: PositiveFloat = Field(
+        0.1, description="Seconds between saved frames (beyond duration: the first and last)."
+    )
     velocities: Flag = Field(
         True,
         description="Save every robot's velocity per frame (float32, m/s); the per-frame "
@@ -689,7 +698,7 @@ class Scenario(Model):
         "renders/<name>/. Default: the file's name.",
     )
     seed: NonNegativeInt = Field(0, description="The one seed of the run.")
-    duration: PositiveFloat = Field(30.0, description="Simulated time, s.")
+    duration: Duration = Field(30.0, description="Simulated time, s (at most 1e9).")
     physics: Physics = Field(default_factory=Physics)
     control: Control = Field(default_factory=Control)
     sensing: Sensing = Field(default_factory=Sensing)
@@ -747,8 +756,8 @@ class Scenario(Model):
 
     @property
     def record_stride(self) -> int:
-        """Physics steps between saved frames."""
-        return max(1, round(self.record.every / self.physics.dt))
+        """Physics steps between saved frames (`record.every` beyond the run: first and last)."""
+        return max(1, round(min(self.record.every, self.duration) / self.physics.dt))
 
     @property
     def point_drive(self) -> tuple[float | None, float | None]:
