@@ -273,7 +273,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     debug = bool(getattr(args, "debug", False))
     try:
-        return _COMMANDS[args.command](args)
+        with _one_line_warnings():
+            return _COMMANDS[args.command](args)
     except InputError as exc:
         return _fail(exc, 2, debug)
     except KeyboardInterrupt:  # before a run started, or outside one: nothing to keep
@@ -298,6 +299,24 @@ def _fail(exc: BaseException, code: int, debug: bool) -> int:
 
 def _warn(message: object) -> None:
     print(f"warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+@contextmanager
+def _one_line_warnings() -> Any:
+    """Show every warning as it comes as one `warning: ...` line (no source line below it)."""
+    before = warnings.showwarning
+
+    def show(
+        message: Warning | str, category: type[Warning], filename: str, lineno: int, *_: object
+    ) -> None:
+        where = f"{Path(filename).name}:{lineno}"
+        _warn(f"{message} ({category.__name__} at {where})")
+
+    warnings.showwarning = show
+    try:
+        yield
+    finally:
+        warnings.showwarning = before
 
 
 @contextmanager

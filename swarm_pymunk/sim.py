@@ -327,7 +327,10 @@ def _step_to_the_end(run: Run, progress: bool) -> tuple[str, str]:
     stop = GracefulStop()
     bar = _progress_bar(run.scenario, progress)
     try:
-        loop.run(stop, bar)
+        # The loop checks every tick that the state is finite (BlowUp, with the reason);
+        # numpy's overflow warnings on the way there would only repeat it, less clearly.
+        with np.errstate(over="ignore", invalid="ignore"):
+            loop.run(stop, bar)
     except BlowUp as exc:
         log.append({"t": loop.t, "kind": "blow_up", "reason": str(exc)})
         return "failed", str(exc)

@@ -433,7 +433,7 @@ def _(d):
 
 @case("control-period-beyond-the-run", 2, "control.period: expected at most duration")
 def _(d):
-    return run(scenario(d), "--set", "control.period=1e308")
+    return run(scenario(d), "--set", "control.period=1e9")
 
 
 @case("dt-underflow", 2, "physics.dt")
@@ -458,7 +458,39 @@ def _first_and_last_frame(d: Path) -> None:
 @case("record-every-beyond-the-run", 0, "", _first_and_last_frame)
 def _(d):
     """A frame interval longer than the run keeps the first and the last frame."""
-    return run(scenario(d), "--set", "record.every=1e308", "--out", str(d / "out"))
+    return run(scenario(d), "--set", "record.every=1e9", "--out", str(d / "out"))
+
+
+@case("mass-beyond-the-magnitude-cap", 2, "robots.mass")
+def _(d):
+    return run(scenario(d), "--set", "robots.mass=1e308")
+
+
+@case("damping-beyond-the-magnitude-cap", 2, "control.damping")
+def _(d):
+    return run(scenario(d), "--set", "control.damping=1e308")
+
+
+@case("self-noise-beyond-the-magnitude-cap", 2, "sensing.self_noise_std")
+def _(d):
+    return run(scenario(d), "--set", "sensing.self_noise_std=1e308")
+
+
+@case("radius-beyond-the-coordinate-cap", 2, "robots.radius")
+def _(d):
+    return run(scenario(d), "--set", "robots.radius={mean: 1e7, spread: 0}")
+
+
+def _failed_with_reason(d: Path) -> None:
+    manifest = json.loads((d / "out" / "manifest.json").read_text())
+    assert manifest["status"] == "failed" and "blow-up" in manifest["reason"]
+
+
+@case("finite-but-unstable-damping-fails-in-one-line", 1, "blow-up", _failed_with_reason)
+def _(d):
+    """c dt = 1e10: the explicit damping term explodes; numpy's overflow warnings stay quiet."""
+    ideal = ("--set", "physics.collisions=false")  # no actuator limit absorbs it
+    return run(scenario(d), *ideal, "--set", "control.damping=1e12", "--out", str(d / "out"))
 
 
 @case("environment-error-one-line", 1, "error:")
@@ -699,3 +731,15 @@ def test_debug_shows_the_traceback(tmp_path):
 
 def test_there_are_at_least_30_cases():
     assert len(CASES) >= 30
+
+
+def test_every_warning_is_one_line(capsys):
+    """Warnings from numpy or a library inside a command print as one `warning:` line."""
+    import warnings
+
+    from swarm_pymunk.cli import _one_line_warnings
+
+    with _one_line_warnings():
+        warnings.warn("overflow\nencountered", RuntimeWarning, stacklevel=1)
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("warning: overflow encountered (RuntimeWarning")

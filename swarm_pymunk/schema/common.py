@@ -4,7 +4,8 @@ Numbers are numbers: every float, int and bool of the input files is strict, so
 `duration: true`, `duration: "10"` and `collisions: 1` are errors like `seed: "7"` (an int
 is accepted where a float is expected). Coordinates and lengths are bounded by COORD_MAX and
 lengths from below by LENGTH_MIN, so that no shape, start or obstacle can overflow (1e300² is
-inf), underflow (1e-300² is 0) or size a grid or a cell list by it.
+inf), underflow (1e-300² is 0) or size a grid or a cell list by it; every other float is
+bounded by MAGNITUDE_MAX.
 """
 
 from __future__ import annotations
@@ -20,8 +21,21 @@ LENGTH_MIN = 1e-6
 """Smallest length (a radius, range, spacing), m: below it squares underflow and cells overflow."""
 
 
+MAGNITUDE_MAX = 1e12
+"""Bound of every float that names no bound of its own on that side (gains, masses, stds):
+far beyond any physical value, and far enough below overflow that sums, means and products
+of a few such values stay finite."""
+
+
 def number(**bounds: Any) -> Any:
-    """A strict, finite float with pydantic bounds (gt, ge, lt, le)."""
+    """A strict, finite float with pydantic bounds (gt, ge, lt, le).
+
+    A side that has no bound of its own is bounded by MAGNITUDE_MAX.
+    """
+    if "le" not in bounds and "lt" not in bounds:
+        bounds["le"] = MAGNITUDE_MAX
+    if "ge" not in bounds and "gt" not in bounds:
+        bounds["ge"] = -MAGNITUDE_MAX
     return Annotated[float, Field(strict=True, allow_inf_nan=False, **bounds)]
 
 

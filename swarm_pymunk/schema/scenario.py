@@ -12,6 +12,7 @@ from typing import Annotated, Literal
 from pydantic import Field, field_serializer, field_validator, model_validator
 
 from swarm_pymunk.schema.common import (
+    COORD_MAX,
     LENGTH_MIN,
     Box,
     FiniteFloat,
@@ -493,7 +494,7 @@ class Robots(Model):
     @model_validator(mode="after")
     def _ranges(self) -> Robots:
         for key, low, high in (
-            ("radius", LENGTH_MIN, None),
+            ("radius", LENGTH_MIN, COORD_MAX),
             ("mass", 0.0, None),
             ("friction", None, None),
             ("elasticity", None, 1.0),
@@ -504,6 +505,8 @@ class Robots(Model):
             )
             if low is not None and not lo > low:
                 raise ValueError(f"{key}: expected values > {low:g}, got {_show(v)}")
+            if key == "radius" and hi > high:
+                raise ValueError(f"{key}: expected values <= {high:g} m, got {_show(v)}")
             if key == "friction" and lo < 0:
                 raise ValueError(f"{key}: expected values >= 0, got {_show(v)}")
             if key == "elasticity" and (lo < 0 or hi > high):
