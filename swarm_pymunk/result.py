@@ -29,6 +29,7 @@ import numpy as np
 
 from swarm_pymunk import resultdir
 from swarm_pymunk.errors import ResultDirError, ScenarioWarning
+from swarm_pymunk.files import InputFileError, read_regular
 from swarm_pymunk.schema.scenario import Scenario
 
 _ARRAYS = ("times", "positions", "velocities", "forces", "alive", "edges")
@@ -244,8 +245,8 @@ def _json(obj: Any) -> str:
 def read_json(path: Path, kind: type) -> Any:
     """A JSON file holding a `kind` (dict or list); ResultDirError otherwise."""
     try:
-        value = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        value = json.loads(read_regular(path, resultdir.MAX_JSON_BYTES))
+    except (InputFileError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ResultDirError(path, f"damaged ({exc}): run the scenario again") from None
     if not isinstance(value, kind):
         raise ResultDirError(path, f"damaged (expected a JSON {kind.__name__}): run it again")

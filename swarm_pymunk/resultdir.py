@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from swarm_pymunk.errors import ResultDirError
+from swarm_pymunk.files import InputFileError, read_regular, regular_file_problem
 
 __all__ = [
     "DATA_FILES",
@@ -39,6 +40,8 @@ __all__ = [
 ]
 
 MANIFEST = "manifest.json"
+MAX_JSON_BYTES = 1 << 30
+"""Largest JSON file of a result directory read (manifest, metrics, events), bytes."""
 DATA_FILES = ("scenario.yaml", "metrics.json", "events.json")
 """The plain files `Result.save` writes and `Result.load` reads (checked against the manifest)."""
 STORE = "trajectory.zarr"
@@ -133,12 +136,14 @@ def read_manifest(directory: Path) -> dict[str, Any]:
     if not directory.is_dir():
         raise ResultDirError(directory, "not a directory: expected a result directory")
     try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise ResultDirError(
-            directory, f"not a result directory (no {MANIFEST}): run a scenario into it first"
-        ) from None
-    except (OSError, UnicodeDecodeError) as exc:
+        text = read_regular(path, MAX_JSON_BYTES).decode("utf-8")
+    except InputFileError as exc:
+        if str(exc) == "file not found":
+            raise ResultDirError(
+                directory, f"not a result directory (no {MANIFEST}): run a scenario into it first"
+            ) from None
+        raise ResultDirError(path, f"cannot read: {exc}") from None
+    except UnicodeDecodeError as exc:
         raise ResultDirError(path, f"cannot read: {exc}") from None
     try:
         manifest = json.loads(text)
@@ -192,8 +197,11 @@ def check_files(directory: Path, files: dict[str, Any], names: Iterable[str]) ->
         path = directory / name
         if not isinstance(entry, dict):
             raise ResultDirError(path, f"not vouched for by {MANIFEST}: {again}")
-        if not path.is_file():
+        problem = regular_file_problem(path, max_bytes=1 << 62)
+        if problem == "file not found":
             raise ResultDirError(path, f"missing (listed in {MANIFEST}): {again}")
+        if problem is not None:
+            raise ResultDirError(path, f"{problem}, listed in {MANIFEST} as a file: {again}")
         if path.stat().st_size != entry.get("size") or file_record(path) != {
             "size": entry.get("size"),
             "sha256": entry.get("sha256"),
@@ -243,8 +251,8 @@ def claim(directory: Path) -> Path | None:
     if not any(directory.iterdir()):
         return None
     try:
-        manifest = json.loads((directory / MANIFEST).read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        manifest = json.loads(read_regular(directory / MANIFEST, MAX_JSON_BYTES))
+    except (InputFileError, UnicodeDecodeError, json.JSONDecodeError):
         manifest = None
     if not _is_ours(manifest):
         raise ResultDirError(

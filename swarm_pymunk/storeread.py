@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import fcntl
 import json
+import os
 from collections import OrderedDict
 from collections.abc import Iterator, Mapping
 from pathlib import Path
@@ -23,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from swarm_pymunk.errors import ResultDirError
+from swarm_pymunk.files import InputFileError, read_regular
 from swarm_pymunk.store import LEDGER, chunk_key, codec, digest, ledger_of
 
 __all__ = [
@@ -38,6 +40,8 @@ __all__ = [
 _AGAIN = "run the scenario again (swarm-pymunk run ... --out DIR)"
 CACHED_CHUNKS = 4
 """Decoded chunks a FrameArray keeps (a video's trails read a window's head and tail)."""
+MAX_LEDGER_BYTES = 1 << 30
+"""Largest ledger read, bytes (a line per chunk of frames: far below this)."""
 
 
 class StoreReader:
@@ -94,7 +98,7 @@ class StoreReader:
 
     def writer_alive(self) -> bool:
         """True while the run writing this store still holds its lock (it is running)."""
-        with open(ledger_of(self.root), "rb") as fh:
+        with open(ledger_of(self.root), "rb", opener=_nonblocking) as fh:
             try:
                 fcntl.flock(fh.fileno(), fcntl.LOCK_SH | fcntl.LOCK_NB)
             except BlockingIOError:
@@ -115,8 +119,8 @@ class StoreReader:
         path = self.root / key
         size, sha = self.files[key]
         try:
-            raw = path.read_bytes()
-        except OSError as exc:
+            raw = read_regular(path, size)
+        except InputFileError as exc:
             raise ResultDirError(path, f"cannot read ({exc}): {_AGAIN}") from None
         if len(raw) != size or digest(raw) != sha:
             raise ResultDirError(
@@ -147,13 +151,19 @@ class StoreReader:
         return SeriesColumns(self.frames_of("series") if "series" in self.arrays else None, names)
 
 
+def _nonblocking(path: str, flags: int) -> int:
+    return os.open(path, flags | os.O_NONBLOCK)  # the ledger was read (a regular file) first
+
+
 def _ledger_lines(root: Path) -> list[dict[str, Any]]:
     """The ledger's complete lines (a last line cut short by a kill is dropped)."""
     path = ledger_of(root)
     try:
-        data = path.read_bytes()
-    except OSError:
-        raise ResultDirError(root, f"not a trajectory store (no {LEDGER}): {_AGAIN}") from None
+        data = read_regular(path, MAX_LEDGER_BYTES)
+    except InputFileError as exc:
+        if str(exc) == "file not found":
+            raise ResultDirError(root, f"not a trajectory store (no {LEDGER}): {_AGAIN}") from None
+        raise ResultDirError(path, f"cannot read ({exc}): {_AGAIN}") from None
     chunks = data.split(b"\n")
     whole = chunks[:-1]  # after the last newline: a line being written when the run died
     lines = []

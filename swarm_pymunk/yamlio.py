@@ -20,13 +20,13 @@ from __future__ import annotations
 
 import os
 import re
-import stat
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from swarm_pymunk.errors import ScenarioError
+from swarm_pymunk.files import InputFileError, read_regular
 
 __all__ = [
     "MAX_DEPTH",
@@ -82,24 +82,14 @@ def read_text_file(path: str | os.PathLike[str], source: str = "") -> str:
         return ScenarioError("", message, None, source)
 
     try:
-        st = os.stat(p)
-    except FileNotFoundError:
-        raise fail("file not found") from None
-    except OSError as exc:  # ELOOP (a symlink loop), EACCES, ...
-        raise fail(f"cannot read: {exc.strerror or exc}") from None
-    if not stat.S_ISREG(st.st_mode):
-        kind = "a directory" if stat.S_ISDIR(st.st_mode) else "a device, FIFO or socket"
-        raise fail(f"not a regular file ({kind}): expected a YAML file")
-    limit = f"input files are at most {MAX_FILE_BYTES // 2**20} MiB"
-    if st.st_size > MAX_FILE_BYTES:
-        raise fail(f"the file is {st.st_size / 2**20:.1f} MiB: {limit}")
-    try:
-        with open(p, "rb") as fh:
-            raw = fh.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise fail(f"cannot read: {exc.strerror or exc}") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise fail(f"the file grew while read: {limit}")
+        raw = read_regular(p, MAX_FILE_BYTES)
+    except InputFileError as exc:
+        reason = str(exc)
+        if reason.startswith("not a regular file"):
+            reason += ": expected a YAML file"
+        elif "MiB" in reason:
+            reason += f" (input files are at most {MAX_FILE_BYTES // 2**20} MiB)"
+        raise fail(reason) from None
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -590,6 +590,43 @@ _damaged(
     "the run did not finish (status 'running')",
     lambda r: _killed_early(r),
 )
+
+
+def _fifo_instead_of(path: Path) -> None:
+    """Replace a file by a FIFO: opening it for reading would wait for a writer forever."""
+    path.unlink()
+    os.mkfifo(path)
+
+
+_damaged(
+    "render-manifest-is-a-fifo",
+    "manifest.json: cannot read: not a regular file",
+    lambda r: _fifo_instead_of(r / "manifest.json"),
+)
+_damaged(
+    "render-scenario-is-a-fifo",
+    "scenario.yaml: not a regular file",
+    lambda r: _fifo_instead_of(r / "scenario.yaml"),
+)
+_damaged(
+    "render-ledger-is-a-fifo",
+    "trajectory.chunks.jsonl: not a regular file",
+    lambda r: _fifo_instead_of(r / "trajectory.chunks.jsonl"),
+)
+_damaged(
+    "render-chunk-is-a-fifo",
+    "positions/0.0.0: does not match trajectory.chunks.jsonl (size 0",
+    lambda r: _fifo_instead_of(_chunk(r)),
+)
+
+
+@case("run-into-a-directory-whose-manifest-is-a-fifo", 2, "not a result directory")
+def _(d):
+    (d / "out").mkdir()
+    os.mkfifo(d / "out" / "manifest.json")
+    return run(scenario(d), "--out", str(d / "out"))
+
+
 _damaged(
     "render-manifest-of-0.1",
     "lists no files",
@@ -673,6 +710,30 @@ def _(d):
         "check",
         scenario(d, shape={"kind": "text", "text": "A", "height": 8, "font": "junk.ttf"}),
     ]
+
+
+@case("font-file-is-a-fifo", 2, "shape.font: font file")
+def _(d):
+    os.mkfifo(d / "font.ttf")  # opening it would wait for a writer forever
+    shape = {"kind": "text", "text": "A", "height": 8, "font": "font.ttf"}
+    return ["check", scenario(d, shape=shape)]
+
+
+@case("image-is-a-fifo", 2, "shape.path: image")
+def _(d):
+    os.mkfifo(d / "mask.png")
+    return ["check", scenario(d, shape={"kind": "image", "path": "mask.png", "height": 8})]
+
+
+@case("image-is-a-device", 2, "not a regular file (a device, FIFO or socket)")
+def _(d):
+    return run(scenario(d, shape={"kind": "image", "path": "/dev/zero", "height": 8}))
+
+
+@case("image-is-a-directory", 2, "not a regular file (a directory)")
+def _(d):
+    (d / "mask.png").mkdir()
+    return run(scenario(d, shape={"kind": "image", "path": "mask.png", "height": 8}))
 
 
 @case("duration-true", 2, "duration (line")

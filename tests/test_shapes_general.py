@@ -1,5 +1,6 @@
 """General shapes (paper §6): text, image, polygon, tps, union; errors and warnings."""
 
+import os
 import warnings
 from pathlib import Path
 
@@ -127,8 +128,12 @@ def test_image_relative_path_resolves_against_the_scenario_file(tmp_path):
 def test_bad_images_name_the_key(tmp_path):
     (tmp_path / "junk.png").write_bytes(b"this is not a PNG")
     iio.imwrite(tmp_path / "white.png", np.full((20, 20), 255, dtype=np.uint8))
+    os.mkfifo(tmp_path / "fifo.png")
+    (tmp_path / "dir.png").mkdir()
     cases = {
-        "missing.png": "image file not found",
+        "missing.png": "image .*missing.png: file not found",
+        "fifo.png": r"image .*fifo.png: not a regular file \(a device, FIFO or socket\)",
+        "dir.png": r"image .*dir.png: not a regular file \(a directory\)",
         "junk.png": "cannot read image",
         "white.png": "no pixel is darker than threshold",
     }

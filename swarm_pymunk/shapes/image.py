@@ -9,19 +9,23 @@ of more than MAX_IMAGE_PIXELS is refused from its header, before it is decoded.
 
 from __future__ import annotations
 
-import os
 import warnings
 
 import numpy as np
 
+from swarm_pymunk.files import regular_file_problem
 from swarm_pymunk.shapes.outline import ShapeInputError, polyline_length
 
 MAX_IMAGE_PIXELS = 4096 * 4096
 """Largest mask image, pixels (the outline is what counts: scale larger masks down)."""
+MAX_IMAGE_FILE_BYTES = 256 * 2**20
+"""Largest mask image file, bytes (a 4096² RGBA PNG is at most 64 MiB)."""
 
 
 def image_pixels(path: str) -> int | None:
     """Pixels of an image file from its header (nothing decoded); None if unreadable."""
+    if regular_file_problem(path, MAX_IMAGE_FILE_BYTES) is not None:
+        return None  # read_grey says why
     try:
         from PIL import Image
 
@@ -40,8 +44,9 @@ def read_grey(path: str) -> np.ndarray:
     """
     import imageio.v3 as iio
 
-    if not os.path.isfile(path):
-        raise ShapeInputError("path", f"image file not found: {path}")
+    problem = regular_file_problem(path, MAX_IMAGE_FILE_BYTES)
+    if problem is not None:
+        raise ShapeInputError("path", f"image {path}: {problem}")
     pixels = image_pixels(path)
     if pixels is not None and pixels > MAX_IMAGE_PIXELS:
         raise ShapeInputError(

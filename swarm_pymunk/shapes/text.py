@@ -5,12 +5,13 @@ matplotlib is imported inside the functions, so importing this module costs noth
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 
+from swarm_pymunk.files import regular_file_problem
 from swarm_pymunk.shapes.outline import ShapeInputError
 
+MAX_FONT_FILE_BYTES = 128 * 2**20
+"""Largest font file, bytes (a pan-CJK OpenType collection is about 40 MiB)."""
 GENERIC_FAMILIES = ("sans-serif", "serif", "monospace", "cursive", "fantasy")
 PLACEHOLDER_FONTS = ("last resort",)
 """Fonts whose glyphs are all placeholder boxes: never suggested for missing characters."""
@@ -29,8 +30,9 @@ def font_file(font: str) -> str:
     from matplotlib import font_manager
 
     if font.lower().endswith((".ttf", ".otf", ".ttc")):
-        if not os.path.isfile(font):
-            raise ShapeInputError("font", f"font file {font!r} not found")
+        problem = regular_file_problem(font, MAX_FONT_FILE_BYTES)
+        if problem is not None:
+            raise ShapeInputError("font", f"font file {font!r}: {problem}")
         try:
             font_manager.get_font(font)
         except (RuntimeError, OSError, ValueError) as exc:  # FreeType cannot open it
