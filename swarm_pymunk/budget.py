@@ -21,7 +21,8 @@ The terms of one run:
 * `video` — one frame buffer per pixel of `render.size` (RGBA, a few copies) when a video
   is made.
 
-A sweep holds one run per worker at a time plus its expanded runs (their resolved YAML).
+A sweep holds one run per worker at a time, each local worker a process of its own
+(PER_PROCESS), plus its expanded runs (their resolved YAML).
 
 Disk: a streamed run writes at most `disk_bytes` (the raw bytes of every recorded array,
 before compression, which takes positions to about 80 %, plus a block per chunk file);
@@ -29,7 +30,8 @@ before compression, which takes positions to about 80 %, plus a block per chunk 
 
 The limit: MEMORY_LIMIT_ENV (`SWARM_PYMUNK_MEMORY_LIMIT`, e.g. `16G`, `500M`, `none`) or the
 commands' `--memory-limit`, which wins; by default the smaller of 4 GiB and half of this
-machine's physical memory. Videos are also capped at MAX_VIDEO_FRAMES frames.
+machine's physical memory for a run, and half the physical memory for a sweep or an atlas.
+Videos are also capped at MAX_VIDEO_FRAMES frames.
 """
 
 from __future__ import annotations
@@ -47,6 +49,7 @@ __all__ = [
     "DEFAULT_LIMIT",
     "MAX_VIDEO_FRAMES",
     "MEMORY_LIMIT_ENV",
+    "PER_PROCESS",
     "BudgetError",
     "Estimate",
     "check",
@@ -74,6 +77,9 @@ N_SERIES = 24
 """Per-frame series the recorder keeps (an upper bound on `sim.SERIES`)."""
 MAX_VIDEO_FRAMES = 100_000
 """Most frames of one video (55 minutes at 30 fps)."""
+PER_PROCESS = 190 * 2**20
+"""Bytes of one local worker process besides its run: Python, numpy, scipy, numba's compiled
+kernels, pymunk (measured: peak RSS 187 MiB of a fresh process running fig4e for 5 s)."""
 PER_RUN_SPEC = 8192
 """Bytes a sweep holds per expanded run (resolved YAML, overrides, row)."""
 
@@ -134,8 +140,12 @@ def _physical_memory() -> int | None:
         return None
 
 
-def memory_limit(flag: str | None = None) -> int | None:
-    """The limit in bytes (None: no limit): `flag`, else MEMORY_LIMIT_ENV, else the default."""
+def memory_limit(flag: str | None = None, *, machine: bool = False) -> int | None:
+    """The limit in bytes (None: no limit): `flag`, else MEMORY_LIMIT_ENV, else the default.
+
+    The default is the smaller of DEFAULT_LIMIT and half the physical memory for a run, and
+    half the physical memory for a sweep or an atlas (`machine`), which uses the machine.
+    """
     if flag is not None:
         return parse_size(flag)
     env = os.environ.get(MEMORY_LIMIT_ENV)
@@ -145,7 +155,9 @@ def memory_limit(flag: str | None = None) -> int | None:
         except BudgetError as exc:
             raise BudgetError(f"{MEMORY_LIMIT_ENV}: {exc}") from None
     physical = _physical_memory()
-    return min(DEFAULT_LIMIT, physical // 2) if physical else DEFAULT_LIMIT
+    if not physical:
+        return DEFAULT_LIMIT
+    return physical // 2 if machine else min(DEFAULT_LIMIT, physical // 2)
 
 
 STREAM_CHUNKS = 4
@@ -260,9 +272,17 @@ def expansion_estimate(n_runs: int) -> Estimate:
     )
 
 
-def sweep_estimate(n_runs: int, per_run: Estimate, workers: int) -> Estimate:
-    """A sweep: `workers` runs at a time plus its `n_runs` expanded runs."""
+def sweep_estimate(
+    n_runs: int, per_run: Estimate, workers: int, *, processes: bool = True
+) -> Estimate:
+    """A sweep: `workers` runs at a time plus its `n_runs` expanded runs.
+
+    `processes`: the workers are processes on this machine (a local pool or LocalCluster),
+    each holding PER_PROCESS besides its run.
+    """
     terms = {f"{k} × {workers} workers": v * workers for k, v in per_run.terms.items()}
+    if processes:
+        terms[f"{workers} worker processes"] = workers * PER_PROCESS
     terms[f"{n_runs:,} expanded runs"] = n_runs * PER_RUN_SPEC
     advice = f"fewer parallel runs (--workers), fewer runs, or per run: {per_run.advice}"
     return Estimate(terms, advice)

@@ -132,12 +132,13 @@ def _add_set(p: argparse.ArgumentParser) -> None:
     )
 
 
-def _add_memory_limit(p: argparse.ArgumentParser) -> None:
+def _add_memory_limit(p: argparse.ArgumentParser, machine: bool = False) -> None:
+    default = "half the physical memory" if machine else "4G or half the physical memory if less"
     p.add_argument(
         "--memory-limit",
         metavar="SIZE",
         help="refuse runs estimated to hold more than this in memory, e.g. 16G, 500M or none "
-        "(default: $SWARM_PYMUNK_MEMORY_LIMIT, else 4G or half the physical memory if less)",
+        f"(default: $SWARM_PYMUNK_MEMORY_LIMIT, else {default})",
     )
 
 
@@ -183,7 +184,7 @@ def _add_sweep(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
     )
     sweep.add_argument("--out", help="store directory (default: renders/sweeps/<sweep name>/)")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
-    _add_memory_limit(sweep)
+    _add_memory_limit(sweep, machine=True)
 
 
 def _add_atlas(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
@@ -197,7 +198,7 @@ def _add_atlas(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
     )
     atlas.add_argument("--no-videos", action="store_true", help="skip the best and worst videos")
     atlas.add_argument("--quiet", action="store_true", help="no progress bar")
-    _add_memory_limit(atlas)
+    _add_memory_limit(atlas, machine=True)
 
 
 def _add_others(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
@@ -475,7 +476,7 @@ def _sweep(args: argparse.Namespace) -> int:
     from swarm_pymunk import budget
     from swarm_pymunk.sweep import SweepWarning, default_out, run_sweep, sigterm_as_interrupt
 
-    limit = budget.memory_limit(args.memory_limit)
+    limit = budget.memory_limit(args.memory_limit, machine=True)
     try:
         with sigterm_as_interrupt(), _warnings_as_lines(SweepWarning, ScenarioWarning):
             summary = run_sweep(
@@ -517,7 +518,7 @@ def _atlas(args: argparse.Namespace) -> int:
                 workers=args.workers,
                 scheduler=args.scheduler,
                 progress=_SweepBar(args.quiet, "atlas"),
-                memory_limit=budget.memory_limit(args.memory_limit),
+                memory_limit=budget.memory_limit(args.memory_limit, machine=True),
                 videos=not args.no_videos,
             )
     except KeyboardInterrupt:

@@ -371,6 +371,18 @@ def _(d):
     return ["sweep", sweep_file(d, parameters=parameters), "--quiet"]
 
 
+@case("sweep-workers-beyond-memory", 2, "128 worker processes")
+def _(d):
+    """Each local worker is a process (about 190 MiB): 2 × 64 of them exceed 4 GiB."""
+    seeds = {"seeds": 64}
+    return ["sweep", sweep_file(d, **seeds), "--workers", "1000", "--memory-limit", "4G"]
+
+
+@case("atlas-workers-beyond-memory", 2, "worker processes")
+def _(d):
+    return ["atlas", scenario(d), "--quick", "--workers", "1000", "--memory-limit", "2G"]
+
+
 @case("sweep-runs-too-big", 2, "record.every")
 def _(d):
     return ["sweep", sweep_file(d, duration=1.0e7), "--workers", "2", "--quiet"]

@@ -4,6 +4,7 @@ schema types, the result directory's manifest, and derived defaults that change 
 from __future__ import annotations
 
 import json
+import os
 import types
 import typing
 
@@ -93,6 +94,16 @@ def test_memory_limit_precedence_and_sizes(monkeypatch):
     assert budget.memory_limit("1G") == 2**30  # the flag wins
     monkeypatch.delenv(budget.MEMORY_LIMIT_ENV)
     assert 0 < budget.memory_limit() <= budget.DEFAULT_LIMIT
+    physical = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    assert budget.memory_limit(machine=True) == physical // 2  # a sweep uses the machine
+
+
+def test_a_sweep_counts_its_worker_processes():
+    per_run = budget.Estimate({"runs": 10 * 2**20})
+    local = budget.sweep_estimate(100, per_run, 8)
+    remote = budget.sweep_estimate(100, per_run, 8, processes=False)
+    assert local.total - remote.total == 8 * budget.PER_PROCESS
+    assert "8 worker processes" in local.describe()
 
 
 def test_the_refusal_says_what_to_change():

@@ -133,7 +133,9 @@ class _Runs:
     def run(self, runs: list[RunSpec]) -> None:
         """Execute the runs the store lacks (all of them, deduplicated)."""
         e = self.execute
-        _check_runs_memory(runs, max(1, min(e["parallel"], len(runs))), e["memory_limit"])
+        local = e["scheduler"] in (None, "local")
+        parallel = max(1, min(e["parallel"], len(runs)))
+        _check_runs_memory(runs, parallel, e["memory_limit"], local)
         options = RunOptions(success={k: Threshold(**v) for k, v in self.plan.success.items()})
         ran, resumed = execute_runs(
             runs,

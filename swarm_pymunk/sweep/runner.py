@@ -307,7 +307,8 @@ def run_sweep(
     parallel = (workers or os.cpu_count() or 1) if scheduler in (None, "local") else 1
     check(expansion_estimate(count_runs(spec)), memory_limit, "the sweep")
     runs = expand(spec)
-    _check_runs_memory(runs, min(parallel, max(len(runs), 1)), memory_limit)
+    local = scheduler in (None, "local")
+    _check_runs_memory(runs, min(parallel, max(len(runs), 1)), memory_limit, local)
     store = _open_store(out_dir, spec)
     try:
         ran, resumed = _run_missing(
@@ -319,8 +320,11 @@ def run_sweep(
     return _finish(spec_path, spec, out_dir, runs, rows, ran, resumed, t0)
 
 
-def _check_runs_memory(runs: list[RunSpec], parallel: int, limit: int | None) -> None:
-    """The largest run's estimate, `parallel` at a time, plus the expanded runs."""
+def _check_runs_memory(runs: list[RunSpec], parallel: int, limit: int | None, local: bool) -> None:
+    """The largest run's estimate, `parallel` at a time, plus the expanded runs.
+
+    `local`: each parallel run is a process of this machine (budget.PER_PROCESS).
+    """
     if limit is None or not runs:
         return
     worst = max(runs, key=lambda r: r.memory)
@@ -329,7 +333,7 @@ def _check_runs_memory(runs: list[RunSpec], parallel: int, limit: int | None) ->
         "velocities (record.velocities: false), shorten duration or use fewer robots"
     )
     per_run = Estimate({"runs": worst.memory}, advice)
-    check(sweep_estimate(len(runs), per_run, parallel), limit, "the sweep")
+    check(sweep_estimate(len(runs), per_run, parallel, processes=local), limit, "the sweep")
 
 
 def _open_store(out_dir: Path, spec: SweepSpec) -> Store:
