@@ -195,6 +195,33 @@ def test_force_regen_rewrites_and_fails_then_passes(pytester, inner):
     run().assert_outcomes(passed=1)
 
 
+@pytest.mark.parametrize(
+    "damage, reason",
+    [
+        ("positions: [[0, 0\n", "damaged golden (not YAML at line"),
+        ("- just a list\n", "not a formation golden (a YAML list)"),
+        ("format: 1\npositions: [[0, x]]\n", "`positions` is not a list of [x, y] numbers"),
+        ("format: 1\nmetrics: 3\npositions: []\n", "`metrics` is not a mapping"),
+    ],
+    ids=["not-yaml", "not-a-mapping", "bad-positions", "bad-metrics"],
+)
+def test_damaged_golden_fails_in_one_line_and_regenerates(pytester, inner, damage, reason):
+    write, run = inner
+    write(circle())
+    run()
+    golden = golden_of(pytester)
+    golden.write_text(damage)
+    res = run()
+    res.assert_outcomes(failed=1)
+    literal = reason.replace("[", "[[]")  # fnmatch: a bracket opens a character class
+    res.stdout.fnmatch_lines([f"*test_formation.yml: *{literal}*fix it, or rewrite it with *"])
+    assert "During handling" not in res.stdout.str()
+    regen = run("--force-regen")
+    regen.assert_outcomes(failed=1)
+    regen.stdout.fnmatch_lines(["*--force-regen set, regenerated it"])
+    run().assert_outcomes(passed=1)
+
+
 def test_regen_all_rewrites_and_passes(pytester, inner):
     write, run = inner
     write(circle())

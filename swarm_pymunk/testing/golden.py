@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
+from swarm_pymunk.files import InputFileError, read_regular
 from swarm_pymunk.testing.compare import compare_formations
 
 if TYPE_CHECKING:
@@ -166,12 +167,46 @@ def dump_golden(
     return out
 
 
+MAX_GOLDEN_BYTES = 256 * 2**20
+"""Largest golden file read, bytes (100,000 robots take about 5 MB)."""
+
+
+class GoldenError(ValueError):
+    """A golden file that cannot be read or is not a formation golden; says why."""
+
+
 def load_golden(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """Read a golden file written by `dump_golden`."""
-    data = yaml.safe_load(Path(path).read_text())
-    if not isinstance(data, dict) or "positions" not in data:
-        raise ValueError(f"{path}: not a formation golden (no positions)")
+    """Read a golden file written by `dump_golden`.
+
+    Raises:
+        GoldenError: unreadable (not a regular file, too large), not YAML, or not a
+            formation golden (a mapping whose `positions` are [x, y] pairs of numbers and
+            whose `metrics` are a mapping).
+    """
+    try:
+        data = yaml.safe_load(read_regular(path, MAX_GOLDEN_BYTES))
+    except InputFileError as exc:
+        raise GoldenError(f"cannot read the golden: {exc}") from None
+    except yaml.YAMLError as exc:
+        where = getattr(exc, "problem_mark", None)
+        line = f" at line {where.line + 1}" if where is not None else ""
+        raise GoldenError(f"damaged golden (not YAML{line})") from None
+    if not isinstance(data, dict):
+        raise GoldenError(f"not a formation golden (a YAML {type(data).__name__})")
+    positions = data.get("positions")
+    if not isinstance(positions, list) or not all(_is_pair(p) for p in positions):
+        raise GoldenError("damaged golden: `positions` is not a list of [x, y] numbers")
+    if not isinstance(data.get("metrics", {}), dict):
+        raise GoldenError("damaged golden: `metrics` is not a mapping")
     return data
+
+
+def _is_pair(p: object) -> bool:
+    return (
+        isinstance(p, list)
+        and len(p) == 2
+        and all(isinstance(x, int | float) and not isinstance(x, bool) for x in p)
+    )
 
 
 def _resolve(

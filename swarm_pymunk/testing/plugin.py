@@ -30,6 +30,7 @@ import pytest
 
 from swarm_pymunk.testing.golden import (
     DEFAULT_TOLERANCE,
+    GoldenError,
     compare_golden,
     dump_golden,
     formation_record,
@@ -229,9 +230,18 @@ class FormationRegression:
         if not golden.is_file():
             dump_golden(golden, record, test_file)
             pytest.fail(f"File not found in data directory, created:\n- {golden}", pytrace=False)
+        try:
+            expected, damaged = load_golden(golden), None
+        except GoldenError as exc:
+            expected, damaged = {}, str(exc)
+        if damaged is not None:  # failed outside the except: no chained traceback
+            if self.force_regen or _option(config, "force_regen"):
+                dump_golden(golden, record, test_file)
+                pytest.fail(f"{golden}: {damaged}; --force-regen set, regenerated it", False)
+            pytest.fail(f"{golden}: {damaged}: fix it, or rewrite it with --force-regen", False)
         problems = compare_golden(
             record,
-            load_golden(golden),
+            expected,
             tolerance=tolerance,
             frame=float(result.scenario.record.every),
             metric_tolerances=metric_tolerances,
