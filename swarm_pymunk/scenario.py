@@ -188,7 +188,35 @@ def load_scenario(
         raise _convert(exc, data, lines, source) from None
     scenario = _resolve_auto(scenario, data, lines, source)
     _check_cross(scenario, lines, source)
+    if overrides and "robots.mass" in overrides:
+        _warn_if_mass_is_scaled_away(scenario)
     return scenario
+
+
+def _warn_if_mass_is_scaled_away(scenario: Scenario) -> None:
+    """Say so when an overridden uniform mass cannot change the run.
+
+    With `nominal_mass: mean` the controller commands F = m u for the true m, and every other
+    force scales with m as well (traction μ m g, contact impulses between equal masses), so
+    a = F/m is the same for every m: the run is the same up to round-off (bit-identical for a
+    power of two) unless an absolute force in newtons (max_force, actuator noise, a
+    diff-drive motor) breaks the scaling.
+    """
+    robots, control = scenario.robots, scenario.control
+    absolute = (
+        control.max_force is not None
+        or control.actuator_noise_std > 0
+        or robots.model.kind != "point"
+    )
+    if robots.nominal_mass is None and isinstance(robots.mass, int | float) and not absolute:
+        warnings.warn(
+            "a uniform robots.mass changes nothing here but round-off: with "
+            "robots.nominal_mass: mean "
+            "the controller scales its force with the mass (F = m u, a = u); fix the "
+            "nominal mass to model a mismatch, e.g. --set robots.nominal_mass=1",
+            ScenarioWarning,
+            stacklevel=3,
+        )
 
 
 def _resolve_auto(scenario: Scenario, data: Any, lines: Lines, source: str) -> Scenario:

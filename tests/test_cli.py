@@ -199,3 +199,24 @@ def test_cli_batch_uses_the_temp_factory_from_the_calling_thread_only(tmp_path_f
     assert sorted(done) == sorted(cases)
     assert all(r.returncode == 0 and d.is_dir() for r, d in done.values())
     assert factory.threads == [threading.current_thread()] * len(cases)
+
+
+def test_a_mass_the_controller_scales_away_is_said_and_is_so(root):
+    """`--set robots.mass=2` alone changes nothing (nominal mass = mean): the command says so."""
+    import numpy as np
+
+    from swarm_pymunk import simulate
+
+    fig4c = str(root / "scenarios/paper/fig4c-star-repulsion.yaml")
+    said = cli("check", fig4c, "--set", "robots.mass=2")
+    assert said.returncode == 0 and "robots.mass changes nothing here" in said.stderr
+    mismatch = cli("check", fig4c, "--set", "robots.mass=2", "--set", "robots.nominal_mass=1")
+    assert mismatch.returncode == 0 and "changes nothing" not in mismatch.stderr
+
+    short = {"duration": 5.0}
+    same = simulate(load_scenario(fig4c, short))
+    with pytest.warns(UserWarning, match="changes nothing here"):
+        heavy = load_scenario(fig4c, {**short, "robots.mass": 2.0})
+    assert np.array_equal(simulate(heavy).positions, same.positions)  # as the warning says
+    real = simulate(load_scenario(fig4c, {**short, "robots.mass": 2.0, "robots.nominal_mass": 1.0}))
+    assert np.abs(real.positions[-1] - same.positions[-1]).max() > 0.1

@@ -199,6 +199,19 @@ class FormationRegression:
         except ValueError:
             return str(path)
 
+    def _load(self, golden: Path, record: dict[str, Any], test_file: str) -> dict[str, Any]:
+        """The golden; a damaged one fails the test in one line (rewritten with --force-regen)."""
+        __tracebackhide__ = True
+        try:
+            return load_golden(golden)
+        except GoldenError as exc:
+            damaged = str(exc)
+        # failed outside the except clause: no chained traceback in the report
+        if self.force_regen or _option(self.request.config, "force_regen"):
+            dump_golden(golden, record, test_file)
+            pytest.fail(f"{golden}: {damaged}; --force-regen set, regenerated it", pytrace=False)
+        pytest.fail(f"{golden}: {damaged}: fix it, or rewrite it with --force-regen", pytrace=False)
+
     def check(
         self,
         result: Result,
@@ -230,18 +243,9 @@ class FormationRegression:
         if not golden.is_file():
             dump_golden(golden, record, test_file)
             pytest.fail(f"File not found in data directory, created:\n- {golden}", pytrace=False)
-        try:
-            expected, damaged = load_golden(golden), None
-        except GoldenError as exc:
-            expected, damaged = {}, str(exc)
-        if damaged is not None:  # failed outside the except: no chained traceback
-            if self.force_regen or _option(config, "force_regen"):
-                dump_golden(golden, record, test_file)
-                pytest.fail(f"{golden}: {damaged}; --force-regen set, regenerated it", False)
-            pytest.fail(f"{golden}: {damaged}: fix it, or rewrite it with --force-regen", False)
         problems = compare_golden(
             record,
-            expected,
+            self._load(golden, record, test_file),
             tolerance=tolerance,
             frame=float(result.scenario.record.every),
             metric_tolerances=metric_tolerances,
