@@ -329,6 +329,7 @@ def discard_run(directory: str | os.PathLike[str], created: Path | None) -> None
     """Remove what `mark_running` wrote (and the directories the run created, if any)."""
     import shutil
 
+    resultdir.release(Path(directory))
     if created is not None:
         shutil.rmtree(created, ignore_errors=True)
         return

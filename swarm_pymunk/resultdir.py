@@ -14,6 +14,7 @@ swarm_pymunk manifest is not ours to write into.
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
 import os
@@ -124,6 +125,8 @@ def write_manifest(directory: Path, manifest: dict[str, Any]) -> None:
     text = json.dumps(manifest, indent=2, sort_keys=True, default=json_default) + "\n"
     write_atomic(directory / MANIFEST, text)
     fsync_dir(directory)
+    if manifest.get("status") != "running":  # the run has ended: others may claim it
+        release(directory)
 
 
 def read_manifest(directory: Path) -> dict[str, Any]:
@@ -236,17 +239,23 @@ def claim(directory: Path) -> Path | None:
     An empty or missing directory is used as it is; one holding an earlier run has that
     run's files (those its manifest lists) removed, and nothing else.
 
+    The directory stays locked (`lock`) until the run's final manifest is written.
+
     Raises:
-        ResultDirError: `directory` is a file, or a non-empty directory that is not a result
-            directory (or whose manifest is damaged, so that what is ours is unknown).
+        ResultDirError: `directory` is a file, a directory another live run is writing
+            into, or a non-empty directory that is not a result directory (or whose
+            manifest is damaged, so that what is ours is unknown).
     """
     if directory.exists() and not directory.is_dir():
         raise ResultDirError(directory, "is a file, not a directory: choose another --out")
+    created = None
     if not directory.exists():
         created = directory
         while not created.parent.exists():
             created = created.parent
         directory.mkdir(parents=True, exist_ok=True)
+    lock(directory)
+    if created is not None:
         return created
     if not any(directory.iterdir()):
         return None
@@ -273,6 +282,48 @@ def claim(directory: Path) -> Path | None:
                 path.unlink()
     _partial(directory / MANIFEST).unlink(missing_ok=True)
     return None
+
+
+_HELD: dict[str, int] = {}
+"""Result directories this process is writing a run into: resolved path -> locked fd."""
+
+
+def lock(directory: Path) -> None:
+    """Hold an exclusive `flock` on `directory` for the run this process writes into it.
+
+    A second process claiming the directory meanwhile is refused instead of replacing a
+    live run's files; the lock goes with `release`, or with the process (a kill included).
+    Where the file system cannot lock a directory, runs go unlocked, as before.
+
+    Raises:
+        ResultDirError: another live process holds the lock.
+    """
+    key = str(directory.resolve())
+    if key in _HELD:
+        return
+    try:
+        fd = os.open(directory, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(fd)
+        raise ResultDirError(
+            directory,
+            "another run is writing into it: choose another --out, or wait for that run to end",
+        ) from None
+    except OSError:  # no locks on this file system
+        os.close(fd)
+        return
+    _HELD[key] = fd
+
+
+def release(directory: Path) -> None:
+    """Drop this process's lock on `directory` (no-op when it holds none)."""
+    fd = _HELD.pop(str(Path(directory).resolve()), None)
+    if fd is not None:
+        os.close(fd)
 
 
 def add_files(directory: Path, paths: Iterable[Path]) -> None:

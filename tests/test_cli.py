@@ -8,7 +8,7 @@ import threading
 
 import pytest
 import yaml
-from conftest import cli, cli_batch
+from conftest import cli, cli_batch, one_error_line
 
 from swarm_pymunk import Result, load_scenario
 from swarm_pymunk.scenario import dump_scenario
@@ -220,3 +220,31 @@ def test_a_mass_the_controller_scales_away_is_said_and_is_so(root):
     assert np.array_equal(simulate(heavy).positions, same.positions)  # as the warning says
     real = simulate(load_scenario(fig4c, {**short, "robots.mass": 2.0, "robots.nominal_mass": 1.0}))
     assert np.abs(real.positions[-1] - same.positions[-1]).max() > 0.1
+
+
+def test_a_second_run_into_a_live_runs_directory_is_refused(tmp_path):
+    """Two jobs given one --out: the second must not replace the files of the live first."""
+    p = write(tmp_path, dict(SMALL, duration=100000.0))
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--out", str(out), "--video", "none"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    err = _Stderr(proc)
+    try:
+        assert err.wait_for(SIMULATED_2S), err.text  # the first run is writing frames
+        intruder = write(tmp_path, dict(SMALL, name="intruder"), "b.yaml")
+        second = cli("run", str(intruder), "--out", str(out), "--quiet")
+        assert second.returncode == 2, second.stderr
+        assert "another run is writing into it" in one_error_line(second)
+        assert json.loads((out / "manifest.json").read_text())["name"] == "small"
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(timeout=120)
+    finally:
+        proc.kill()
+        proc.wait()
+    err.thread.join(10)
+    assert Result.load(out).status == "interrupted"  # the first run's frames are all there
+    again = cli("run", str(p), "--set", "duration=0.5", "--out", str(out), "--video", "none")
+    assert again.returncode == 0, again.stderr  # the lock went with the first process
