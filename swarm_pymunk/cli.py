@@ -411,10 +411,12 @@ def _run(args: argparse.Namespace) -> int:
 
 def _write_outputs(result: Any, out: Path, video: str, *, quiet: bool) -> tuple[list[Path], bool]:
     """Video and figures; a missing encoder is one error line, the data is saved anyway."""
+    from swarm_pymunk.interrupts import sigterm_as_interrupt
     from swarm_pymunk.render import RenderError, render_outputs
 
     try:
-        return render_outputs(result, out, video=video, progress=not quiet), False
+        with sigterm_as_interrupt():  # SIGTERM while encoding: no partial file left behind
+            return render_outputs(result, out, video=video, progress=not quiet), False
     except RenderError as exc:
         print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
         return [], True
@@ -445,15 +447,18 @@ def _render(args: argparse.Namespace) -> int:
     render = result.scenario.render
     duration = float(result.times[-1] - result.times[0]) if len(result.times) else 0.0
     budget.check_video(duration, args.fps or render.fps, render.speed)
-    paths = render_outputs(
-        result,
-        Path(args.result_dir),
-        video="gif" if args.gif else "mp4",
-        progress=not args.quiet,
-        fps=args.fps,
-        size=size,
-        trails=args.trails,
-    )
+    from swarm_pymunk.interrupts import sigterm_as_interrupt
+
+    with sigterm_as_interrupt():  # SIGTERM (Slurm, `timeout`) like Ctrl-C: partial files removed
+        paths = render_outputs(
+            result,
+            Path(args.result_dir),
+            video="gif" if args.gif else "mp4",
+            progress=not args.quiet,
+            fps=args.fps,
+            size=size,
+            trails=args.trails,
+        )
     if not args.quiet:
         for p in paths:
             print(p)
@@ -474,7 +479,8 @@ def _shape(args: argparse.Namespace) -> int:
 
 def _sweep(args: argparse.Namespace) -> int:
     from swarm_pymunk import budget
-    from swarm_pymunk.sweep import SweepWarning, default_out, run_sweep, sigterm_as_interrupt
+    from swarm_pymunk.interrupts import sigterm_as_interrupt
+    from swarm_pymunk.sweep import SweepWarning, default_out, run_sweep
 
     limit = budget.memory_limit(args.memory_limit, machine=True)
     try:
@@ -507,7 +513,8 @@ def _sweep(args: argparse.Namespace) -> int:
 def _atlas(args: argparse.Namespace) -> int:
     from swarm_pymunk import budget
     from swarm_pymunk.atlas import default_out, run_atlas
-    from swarm_pymunk.sweep import SweepWarning, sigterm_as_interrupt
+    from swarm_pymunk.interrupts import sigterm_as_interrupt
+    from swarm_pymunk.sweep import SweepWarning
 
     try:
         with sigterm_as_interrupt(), _warnings_as_lines(SweepWarning, ScenarioWarning):

@@ -248,3 +248,32 @@ def test_a_second_run_into_a_live_runs_directory_is_refused(tmp_path):
     assert Result.load(out).status == "interrupted"  # the first run's frames are all there
     again = cli("run", str(p), "--set", "duration=0.5", "--out", str(out), "--video", "none")
     assert again.returncode == 0, again.stderr  # the lock went with the first process
+
+
+def test_sigterm_during_render_leaves_no_partial_video(tmp_path):
+    """SIGTERM (Slurm, `timeout`) while `render` encodes: like Ctrl-C, exit 1, nothing half-made."""
+    import time
+
+    p = write(tmp_path, dict(SMALL, duration=300.0))  # a video far longer than the wait
+    out = tmp_path / "out"
+    assert cli("run", str(p), "--out", str(out), "--video", "none", "--quiet").returncode == 0
+    partial = out / ".video.partial.mp4"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "swarm_pymunk", "render", str(out), "--quiet"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 120
+        while not partial.exists() and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.02)  # polling for a condition: the encoder has started writing
+        assert partial.exists(), "the video was never started"
+        proc.send_signal(signal.SIGTERM)
+        _, stderr = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+        proc.wait()
+    assert proc.returncode == 1 and "interrupted" in stderr and "Traceback" not in stderr
+    assert not partial.exists() and not (out / "video.mp4").exists()
+    assert Result.load(out).status == "completed"  # the result itself is untouched

@@ -9,14 +9,11 @@ so a killed sweep resumes where it stopped when run again with the same `out`.
 from __future__ import annotations
 
 import os
-import signal
-import threading
 import time
 from collections import deque
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, CancelledError, Future, wait
 from concurrent.futures.process import BrokenProcessPool
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -25,6 +22,7 @@ import yaml
 
 from swarm_pymunk.budget import Estimate, check, expansion_estimate, sweep_estimate
 from swarm_pymunk.errors import InputError
+from swarm_pymunk.interrupts import sigterm_as_interrupt
 from swarm_pymunk.scenario import default_name
 from swarm_pymunk.sweep.executors import ExecutorHandle, SweepRuntimeError, open_executor
 from swarm_pymunk.sweep.expand import RunSpec, count_runs, expand
@@ -532,20 +530,3 @@ def _render_one(out_dir: Path, row: dict[str, Any], rs: RunSpec) -> str:
     except Exception as exc:  # a failed video is reported in the summary, not fatal
         return f"(no video: {type(exc).__name__}: {exc})"
     return str(video.relative_to(out_dir))
-
-
-@contextmanager
-def sigterm_as_interrupt() -> Iterator[None]:
-    """Treat SIGTERM (Slurm's time limit, `timeout`) like Ctrl-C inside the block."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
-    def handler(signum: int, frame: Any) -> None:
-        raise KeyboardInterrupt
-
-    previous = signal.signal(signal.SIGTERM, handler)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
