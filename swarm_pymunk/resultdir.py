@@ -257,8 +257,18 @@ def claim(directory: Path) -> Path | None:
     lock(directory)
     if created is not None:
         return created
+    try:
+        _clear(directory)
+    except BaseException:
+        release(directory)  # refused: not ours to hold
+        raise
+    return None
+
+
+def _clear(directory: Path) -> None:
+    """Remove an earlier run's files from a non-empty `directory` (see `claim`)."""
     if not any(directory.iterdir()):
-        return None
+        return
     try:
         manifest = json.loads(read_regular(directory / MANIFEST, MAX_JSON_BYTES))
     except (InputFileError, UnicodeDecodeError, json.JSONDecodeError):
@@ -281,7 +291,6 @@ def claim(directory: Path) -> Path | None:
             if path.is_file() or path.is_symlink():
                 path.unlink()
     _partial(directory / MANIFEST).unlink(missing_ok=True)
-    return None
 
 
 _HELD: dict[str, int] = {}

@@ -241,3 +241,31 @@ def test_a_shipped_resolved_file_reruns_bit_for_bit():
     sc = load_scenario(SCENARIOS / "paper/fig4e-star-both.yaml", {"duration": 1.0})
     again = load_scenario(yaml.safe_load(dump_scenario(sc)))
     assert simulate(sc).positions.tobytes() == simulate(again).positions.tobytes()
+
+
+def test_claim_locks_until_the_final_manifest_and_not_when_refused(tmp_path):
+    import fcntl
+
+    def locked_elsewhere(d) -> bool:  # another open file description, as another process has
+        fd = os.open(d, os.O_RDONLY)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return True
+        finally:
+            os.close(fd)
+        return False
+
+    out = tmp_path / "out"
+    resultdir.claim(out)
+    assert locked_elsewhere(out)
+    resultdir.write_manifest(out, {"package": "swarm_pymunk", "status": "running"})
+    assert locked_elsewhere(out)  # still running
+    resultdir.write_manifest(out, {"package": "swarm_pymunk", "status": "completed"})
+    assert not locked_elsewhere(out)
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("mine")
+    with pytest.raises(resultdir.ResultDirError, match="not a result directory"):
+        resultdir.claim(foreign)
+    assert not locked_elsewhere(foreign)  # a refused claim holds nothing
