@@ -748,6 +748,11 @@ def _(d):
     return run(scenario(d, shape={"kind": "image", "path": "mask.png", "height": 8}))
 
 
+@case("text-too-long", 2, "should have at most 1000 characters")
+def _(d):
+    return ["check", scenario(d, shape={"kind": "text", "text": "W" * 5000, "height": 8})]
+
+
 @case("duration-true", 2, "duration (line")
 def _(d):
     return run(scenario(d, duration=True))

@@ -317,3 +317,25 @@ def test_union_parts_warn_under_their_own_key():
     with pytest.warns(ScenarioWarning, match=r"^shape\.shapes\.1: f = s² has 1 local minimum"):
         union = build(block)
     assert union.value(np.array([[-20.0, 3.0]]))[0] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_orient_matches_the_all_pairs_nesting_count():
+    """`orient` tests only contours whose box holds a probe; the all-pairs count agrees."""
+    from swarm_pymunk.shapes.outline import orient, points_in_polygon, signed_area
+
+    contours = text_contours("GRASP @%8ÖB àé Ø")  # holes, nested rings, separate accents
+    fast = orient(contours)
+    for i, c in enumerate(contours):
+        depth = sum(bool(points_in_polygon(c[:1], o)[0]) for j, o in enumerate(contours) if j != i)
+        assert (signed_area(fast[i]) > 0) == (depth % 2 == 0)  # outer: ccw, hole: cw
+        assert np.array_equal(fast[i], c) or np.array_equal(fast[i], c[::-1])
+    assert orient([]) == []
+
+
+def test_a_long_text_fits_in_linear_time_and_a_longer_one_is_refused():
+    """1,000 characters fit (the nesting test was quadratic: 276 s and 10 GB, now ~15 s)."""
+    long = load_scenario(scenario_with({"kind": "text", "text": "HI " * 60, "height": 4.0}))
+    (shape,) = scenario_shapes(long)
+    assert shape.bounds[2] - shape.bounds[0] > 100  # a 180-character line, wide
+    with pytest.raises(ScenarioError, match="at most 1000 characters"):
+        load_scenario(scenario_with({"kind": "text", "text": "A" * 1001, "height": 4.0}))

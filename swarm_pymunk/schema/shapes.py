@@ -153,11 +153,19 @@ class PolygonShape(_Outlined):
     points: list[Vec2] = Field(min_length=3, description="Vertices in order, [x, y] m (>= 3).")
 
 
+MAX_TEXT_CHARACTERS = 1000
+"""Longest text shape: 1,000 characters take about 15 s and 200 MB to fit (no swarm draws more)."""
+
+
 class TextShape(_Outlined):
     """The outline of `text` in `font`, scaled to `height` and centred on `center`."""
 
     kind: Literal["text"]
-    text: str = Field(min_length=1, description="The string to draw (one line).")
+    text: str = Field(
+        min_length=1,
+        max_length=MAX_TEXT_CHARACTERS,
+        description=f"The string to draw (one line, at most {MAX_TEXT_CHARACTERS} characters).",
+    )
     height: Length = Field(description="Height of the text's bounding box, m.")
     center: Vec2 = Field((0.0, 0.0), description="Centre of the bounding box, m.")
     font: str = Field(

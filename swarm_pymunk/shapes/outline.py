@@ -127,10 +127,19 @@ def orient(contours: list[np.ndarray]) -> list[np.ndarray]:
     Outer contours (nested in an even number of others) become counter-clockwise,
     holes clockwise; then the left normal (−t_y, t_x) points inward everywhere.
     """
+    if not contours:
+        return []
+    # Only contours whose bounding box holds a probe can contain it: testing those alone keeps
+    # a long text (thousands of contours) linear instead of quadratic in its contours.
+    lo = np.array([c.min(axis=0) for c in contours])
+    hi = np.array([c.max(axis=0) for c in contours])
+    probe = np.array([c[0] for c in contours])[:, None, :]  # (C, 1, 2)
+    holds = np.all((probe >= lo[None]) & (probe <= hi[None]), axis=2)  # (C, C)
+    np.fill_diagonal(holds, False)
     out = []
     for i, c in enumerate(contours):
-        probe = c[:1]
-        depth = sum(bool(points_in_polygon(probe, o)[0]) for j, o in enumerate(contours) if j != i)
+        inside = (points_in_polygon(c[:1], contours[j])[0] for j in np.flatnonzero(holds[i]))
+        depth = sum(bool(x) for x in inside)
         want_ccw = depth % 2 == 0
         out.append(c if (signed_area(c) > 0) == want_ccw else c[::-1].copy())
     return out
