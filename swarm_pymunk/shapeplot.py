@@ -127,7 +127,9 @@ def _mark_constraints(ax: Any, shape: Shape) -> None:
         ax.plot([], [], "o", color="white", label="on ∂S (s = 0)")
         ax.plot([], [], "o", color="#4ea8ff", label="inside (s < 0)")
         ax.plot([], [], "o", color="#ff5a4e", label="outside (s > 0)")
-        ax.legend(loc="upper right", fontsize=7, framealpha=0.6)
+        # "best": the corner clear of the constraint points (upper right covered a wide
+        # word's last letter)
+        ax.legend(loc="best", fontsize=7, framealpha=0.6)
 
 
 def _fitted_parts(shape: Shape) -> list[Any]:
