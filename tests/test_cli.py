@@ -121,17 +121,21 @@ SIMULATED_2S = r"[2-9]\.\d/100000\.0 s|\d\d+\.\d/100000\.0 s"
 """The progress bar once 2 s of the 100,000 s run are simulated (20 frames recorded)."""
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
-def test_ctrl_c_keeps_what_was_recorded(tmp_path, sig):
-    data = dict(SMALL, duration=100000.0)
-    p = write(tmp_path, data)
+def _start_long_run(tmp_path):
+    """`run` of SMALL for 100,000 s into tmp_path/out, its stderr collected: (p, out, proc, err)."""
+    p = write(tmp_path, dict(SMALL, duration=100000.0))
     out = tmp_path / "out"
     proc = subprocess.Popen(
         [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--out", str(out), "--video", "none"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
-    err = _Stderr(proc)
+    return p, out, proc, _Stderr(proc)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_ctrl_c_keeps_what_was_recorded(tmp_path, sig):
+    _, out, proc, err = _start_long_run(tmp_path)
     try:
         assert err.wait_for(SIMULATED_2S), err.text  # the loop has recorded frames
         assert json.loads((out / "manifest.json").read_text())["status"] == "running"
@@ -224,14 +228,7 @@ def test_a_mass_the_controller_scales_away_is_said_and_is_so(root):
 
 def test_a_second_run_into_a_live_runs_directory_is_refused(tmp_path):
     """Two jobs given one --out: the second must not replace the files of the live first."""
-    p = write(tmp_path, dict(SMALL, duration=100000.0))
-    out = tmp_path / "out"
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "swarm_pymunk", "run", str(p), "--out", str(out), "--video", "none"],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-    )
-    err = _Stderr(proc)
+    p, out, proc, err = _start_long_run(tmp_path)
     try:
         assert err.wait_for(SIMULATED_2S), err.text  # the first run is writing frames
         intruder = write(tmp_path, dict(SMALL, name="intruder"), "b.yaml")
