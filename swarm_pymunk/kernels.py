@@ -65,6 +65,18 @@ def _ipow(x, n):
     return out
 
 
+@njit(cache=True, inline="always")
+def _cell(x, y, h):
+    """The cell (cx, cy) of a point at (x, y) m in a grid of side h m (offset to be >= 0)."""
+    return np.int64(math.floor(x / h)) + _OFFSET, np.int64(math.floor(y / h)) + _OFFSET
+
+
+@njit(cache=True, inline="always")
+def _key(cx, cy):
+    """A cell's sort key: column-major, so a column's three cells are one key range."""
+    return (cx << np.int64(31)) | cy
+
+
 @njit(cache=True)
 def cell_order(q, alive, h, order):
     """Sort robots by (cell key, index); returns (order, sorted keys).
@@ -77,9 +89,8 @@ def cell_order(q, alive, h, order):
     keys = np.empty(n, dtype=np.int64)
     for i in range(n):
         if alive[i]:
-            cx = np.int64(math.floor(q[i, 0] / h)) + _OFFSET
-            cy = np.int64(math.floor(q[i, 1] / h)) + _OFFSET
-            keys[i] = (cx << np.int64(31)) | cy
+            cx, cy = _cell(q[i, 0], q[i, 1], h)
+            keys[i] = _key(cx, cy)
         else:
             keys[i] = np.iinfo(np.int64).max
     out = order.copy()
@@ -126,11 +137,9 @@ def verlet_lists(q, alive, order, sorted_keys, reach):
         for i in range(n):
             if not alive[i]:
                 continue
-            cx = np.int64(math.floor(q[i, 0] / reach)) + _OFFSET
-            cy = np.int64(math.floor(q[i, 1] / reach)) + _OFFSET
+            cx, cy = _cell(q[i, 0], q[i, 1], reach)
             for dx in range(-1, 2):
-                first = ((cx + dx) << np.int64(31)) | (cy - 1)
-                last = ((cx + dx) << np.int64(31)) | (cy + 1)
+                first, last = _key(cx + dx, cy - 1), _key(cx + dx, cy + 1)
                 p = _lower_bound(sorted_keys, first)
                 while p < m and sorted_keys[p] <= last:
                     j = order[p]
@@ -509,11 +518,9 @@ def _min_pair_d2(q, alive, order, sorted_keys, h):
         i = order[a]
         if not alive[i]:
             continue
-        cx = np.int64(math.floor(q[i, 0] / h)) + _OFFSET
-        cy = np.int64(math.floor(q[i, 1] / h)) + _OFFSET
+        cx, cy = _cell(q[i, 0], q[i, 1], h)
         for dx in range(-1, 2):
-            first = ((cx + dx) << np.int64(31)) | (cy - 1)
-            last = ((cx + dx) << np.int64(31)) | (cy + 1)
+            first, last = _key(cx + dx, cy - 1), _key(cx + dx, cy + 1)
             p = start[dx + 1]
             while p < m and sorted_keys[p] < first:
                 p += 1
