@@ -4,7 +4,7 @@
     python benchmarks/bench_memory.py --n 100000 --duration 30 --every 0.1
 
 Each run is `swarm-pymunk run` of the bench's scenario (fig4e's law on N robots near a star,
-`swarm_pymunk.bench.bench_scenario`) in a child process under `/usr/bin/time -v`, which
+`swarm_pymunk.run.bench.bench_scenario`) in a child process under `/usr/bin/time -v`, which
 reports the child's peak resident set size; `--render` then renders the result the same
 way. Results are appended to benchmarks/results/memory.json (peak RSS, wall time, frames,
 bytes on disk).
@@ -20,8 +20,8 @@ import sys
 import time
 from pathlib import Path
 
-from swarm_pymunk.bench import bench_scenario
-from swarm_pymunk.scenario import dump_scenario, load_scenario
+from swarm_pymunk.input.scenario import dump_scenario, load_scenario
+from swarm_pymunk.run.bench import bench_scenario
 
 RESULTS = Path(__file__).resolve().parent / "results" / "memory.json"
 

@@ -12,8 +12,8 @@ import time
 import numpy as np
 
 from swarm_pymunk import load_scenario
-from swarm_pymunk import obstacle_kernels as nb
-from swarm_pymunk import obstacles as ref
+from swarm_pymunk.laws import obstacle_kernels as nb
+from swarm_pymunk.laws import obstacles as ref
 
 
 def best_ms(f, repeat=20):

@@ -2,7 +2,7 @@
 
     python benchmarks/bench_threads.py [--sizes 10000,100000] [--crowd 10000] [--repeats 3]
 
-For each size, the bench's calm swarm (`swarm_pymunk.bench.bench_scenario`): the full run's
+For each size, the bench's calm swarm (`swarm_pymunk.run.bench.bench_scenario`): the full run's
 per-step forces replayed on bare worlds (`time_bare`), 1 thread (`Space(threaded=False)`)
 against 2 (`Space(threaded=True)`, `threads = 2`), interleaved, best of `--repeats`. Then a
 packed crowd (N robots in a hexagonal cluster 0.61 m apart, pulled into a 5 m circle, no
@@ -23,10 +23,10 @@ from pathlib import Path
 
 import numpy as np
 
-from swarm_pymunk.bench import ForceLog, bench_scenario
-from swarm_pymunk.scenario import load_scenario
-from swarm_pymunk.sim import build_loop
-from swarm_pymunk.world import World
+from swarm_pymunk.engine.world import World
+from swarm_pymunk.input.scenario import load_scenario
+from swarm_pymunk.run.bench import ForceLog, bench_scenario
+from swarm_pymunk.run.sim import build_loop
 
 RESULTS = Path(__file__).resolve().parent / "results" / "threads.json"
 

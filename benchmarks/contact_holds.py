@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
 from swarm_pymunk import ScenarioWarning, load_scenario, simulate  # noqa: E402
-from swarm_pymunk.scenario import parse_set  # noqa: E402
+from swarm_pymunk.input.scenario import parse_set  # noqa: E402
 
 CROWDED = {"kind": "cluster", "center": [0.0, 0.0], "spacing": 0.5}
 UNIFORM = {"kind": "uniform", "box": [-12.0, -12.0, 12.0, 12.0]}

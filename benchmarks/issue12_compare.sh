@@ -18,13 +18,13 @@ for rep in 1 2; do
   echo "== rep $rep 867e1c7 $(date +%T) load $(cut -d' ' -f1-3 /proc/loadavg)"
   (cd "$OLD" && "$OLD_VENV/bin/python" -c "
 import json
-from swarm_pymunk.bench import run_bench
+from swarm_pymunk.run.bench import run_bench
 r = run_bench((1000, 10000), quiet=True)
 print(json.dumps([{k: row[k] for k in ($KEYS)} for row in r['rows']]))")
   echo "== rep $rep now $(date +%T) load $(cut -d' ' -f1-3 /proc/loadavg)"
   (cd "$NEW" && python -c "
 import json
-from swarm_pymunk.bench import bench_row
+from swarm_pymunk.run.bench import bench_row
 rows = [dict(bench_row(n, m), model=m) for m in ('ideal', 'point') for n in (1000, 10000)]
 print(json.dumps([{k: row[k] for k in ('model', $KEYS)} for row in rows]))")
 done

@@ -10,8 +10,8 @@ import json
 
 import numpy as np
 
-import swarm_pymunk.loop as loop
-from swarm_pymunk.bench import bench_row
+import swarm_pymunk.run.loop as loop
+from swarm_pymunk.run.bench import bench_row
 
 
 def estimate(shape, q):

@@ -2,7 +2,7 @@
 
     python benchmarks/tick_floor.py [--n 1000] [--repeats 2000]
 
-On the bench's calm swarm (`swarm_pymunk.bench.bench_scenario`) after a short run, each call
+On the bench's calm swarm (`swarm_pymunk.run.bench.bench_scenario`) after a short run, each call
 the full tick makes per physics step (control every step) is timed on its own, best of 5
 blocks of `--repeats` calls: the Chipmunk step and the batch force write (together: the bare
 step (a)), the batch pose read, the contact read, the compiled kernels (pair sum, star
@@ -22,11 +22,11 @@ import time
 import numpy as np
 from numba import njit
 
-from swarm_pymunk.bench import bench_scenario
-from swarm_pymunk.drive_kernels import speed_governor
-from swarm_pymunk.scenario import load_scenario
+from swarm_pymunk.input.scenario import load_scenario
+from swarm_pymunk.robots.diffdrive_kernels import speed_governor
+from swarm_pymunk.run.bench import bench_scenario
+from swarm_pymunk.run.sim import build_loop
 from swarm_pymunk.shapes.base import boundary_distance
-from swarm_pymunk.sim import build_loop
 
 
 @njit(cache=True)

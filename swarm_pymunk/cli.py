@@ -336,7 +336,7 @@ def _warnings_as_lines(*categories: type[Warning]) -> Any:
 
 
 def _load(args: argparse.Namespace) -> Any:
-    from swarm_pymunk.scenario import load_scenario, parse_set
+    from swarm_pymunk.input.scenario import load_scenario, parse_set
 
     overrides = dict(parse_set(s) for s in args.sets)
     with _warnings_as_lines(ScenarioWarning):
@@ -347,8 +347,8 @@ def _load(args: argparse.Namespace) -> Any:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from swarm_pymunk import budget
-    from swarm_pymunk.checks import assumption_report
+    from swarm_pymunk.input import budget
+    from swarm_pymunk.input.checks import assumption_report
 
     scenario = _load(args)
     estimate = budget.run_estimate(scenario, video=True, streamed=True)
@@ -365,10 +365,11 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from swarm_pymunk import budget, resultdir
-    from swarm_pymunk.checks import assumption_report
-    from swarm_pymunk.result import discard_run, mark_ended, mark_running
-    from swarm_pymunk.sim import simulate
+    from swarm_pymunk.input import budget
+    from swarm_pymunk.input.checks import assumption_report
+    from swarm_pymunk.results import resultdir
+    from swarm_pymunk.results.result import discard_run, mark_ended, mark_running
+    from swarm_pymunk.run.sim import simulate
 
     scenario = _load(args)
     video = args.video or "mp4"
@@ -411,8 +412,8 @@ def _run(args: argparse.Namespace) -> int:
 
 def _write_outputs(result: Any, out: Path, video: str, *, quiet: bool) -> tuple[list[Path], bool]:
     """Video and figures; a missing encoder is one error line, the data is saved anyway."""
-    from swarm_pymunk.interrupts import sigterm_as_interrupt
     from swarm_pymunk.render import RenderError, render_outputs
+    from swarm_pymunk.run.interrupts import sigterm_as_interrupt
 
     try:
         with sigterm_as_interrupt():  # SIGTERM while encoding: no partial file left behind
@@ -423,7 +424,7 @@ def _write_outputs(result: Any, out: Path, video: str, *, quiet: bool) -> tuple[
 
 
 def _summary(result: Any, out: Path, written: list[Path]) -> None:
-    from swarm_pymunk.metrics import HEADLINE_METRICS
+    from swarm_pymunk.results.metrics import HEADLINE_METRICS
 
     m = result.metrics
     print(f"{result.status}: {result.scenario.name} -> {out}/")
@@ -434,8 +435,8 @@ def _summary(result: Any, out: Path, written: list[Path]) -> None:
 
 
 def _render(args: argparse.Namespace) -> int:
-    from swarm_pymunk import budget
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.input import budget
+    from swarm_pymunk.results.result import Result
 
     result = Result.load(Path(args.result_dir))  # before importing the renderer: fail fast
     from swarm_pymunk.render import parse_size, render_outputs
@@ -447,7 +448,7 @@ def _render(args: argparse.Namespace) -> int:
     render = result.scenario.render
     duration = float(result.times[-1] - result.times[0]) if len(result.times) else 0.0
     budget.check_video(duration, args.fps or render.fps, render.speed)
-    from swarm_pymunk.interrupts import sigterm_as_interrupt
+    from swarm_pymunk.run.interrupts import sigterm_as_interrupt
 
     with sigterm_as_interrupt():  # SIGTERM (Slurm, `timeout`) like Ctrl-C: partial files removed
         paths = render_outputs(
@@ -466,7 +467,7 @@ def _render(args: argparse.Namespace) -> int:
 
 
 def _shape(args: argparse.Namespace) -> int:
-    from swarm_pymunk.shapeplot import plot_scenario_shapes, shape_target
+    from swarm_pymunk.render.shapeplot import plot_scenario_shapes, shape_target
 
     scenario = _load(args)
     try:
@@ -478,8 +479,8 @@ def _shape(args: argparse.Namespace) -> int:
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    from swarm_pymunk import budget
-    from swarm_pymunk.interrupts import sigterm_as_interrupt
+    from swarm_pymunk.input import budget
+    from swarm_pymunk.run.interrupts import sigterm_as_interrupt
     from swarm_pymunk.sweep import SweepWarning, default_out, run_sweep
 
     limit = budget.memory_limit(args.memory_limit, machine=True)
@@ -511,9 +512,9 @@ def _sweep(args: argparse.Namespace) -> int:
 
 
 def _atlas(args: argparse.Namespace) -> int:
-    from swarm_pymunk import budget
     from swarm_pymunk.atlas import default_out, run_atlas
-    from swarm_pymunk.interrupts import sigterm_as_interrupt
+    from swarm_pymunk.input import budget
+    from swarm_pymunk.run.interrupts import sigterm_as_interrupt
     from swarm_pymunk.sweep import SweepWarning
 
     try:
@@ -587,7 +588,7 @@ class _SweepBar:
 
 def _schema(args: argparse.Namespace) -> int:
     if args.markdown:
-        from swarm_pymunk.docgen import scenario_reference
+        from swarm_pymunk.input.docgen import scenario_reference
 
         print(scenario_reference(), end="")
         return 0
@@ -598,7 +599,7 @@ def _schema(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from swarm_pymunk.bench import bench_lines, memory_run, run_bench
+    from swarm_pymunk.run.bench import bench_lines, memory_run, run_bench
 
     try:
         sizes = tuple(int(x) for x in args.sizes.split(",") if x.strip())

@@ -18,7 +18,7 @@ def pytest_configure(config: pytest.Config) -> None:
     """One fresh disk cache of fitted shapes per test session, shared with the subprocesses.
 
     Fresh, so that every fit is computed at least once per session; shared, so that the
-    commands the tests run do not refit what an earlier test fitted (swarm_pymunk.diskcache).
+    commands the tests run do not refit what an earlier test fitted (swarm_pymunk.shapes.diskcache).
     """
     import tempfile
 

@@ -11,13 +11,13 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.result import Result
-from swarm_pymunk.scenario import Scenario
+from swarm_pymunk.input.scenario import Scenario
+from swarm_pymunk.results.result import Result
 
 
 def demo_scenario(count: int = 40, radius: float = 14.0, **extra: Any) -> Scenario:
     """A Fig. 4-like scenario: `count` robots from a ring of radius 5 onto a 5-lobed star."""
-    from swarm_pymunk.scenario import load_scenario
+    from swarm_pymunk.input.scenario import load_scenario
 
     spec: dict[str, Any] = {
         "name": "demo-star",
@@ -144,7 +144,7 @@ def _min_distance(positions: np.ndarray) -> np.ndarray:
 
 def still_result(spec: dict[str, Any], frames: int = 2, edges: list | None = None) -> Result:
     """Robots resting at the explicit start positions of scenario `spec` for `frames` frames."""
-    from swarm_pymunk.scenario import load_scenario
+    from swarm_pymunk.input.scenario import load_scenario
 
     scenario = load_scenario(spec)
     xy = np.asarray(scenario.robots.start.xy, dtype=float)

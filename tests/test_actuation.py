@@ -1,12 +1,13 @@
-"""The drive stage (`swarm_pymunk.actuation`): what each robot model pushes the bodies with."""
+"""The drive stage (`robots.actuation`): what each robot model pushes the bodies with."""
 
 import numpy as np
 import pytest
 
-from swarm_pymunk import drive_kernels, limits
-from swarm_pymunk.actuation import Actuator, DiffDrive, PointDrive
-from swarm_pymunk.drive import DriveParams, control_point, control_point_velocity
-from swarm_pymunk.state import initial_state
+from swarm_pymunk.robots import diffdrive_kernels as drive_kernels
+from swarm_pymunk.robots import limits
+from swarm_pymunk.robots.actuation import Actuator, DiffDrive, PointDrive
+from swarm_pymunk.robots.diffdrive import DriveParams, control_point, control_point_velocity
+from swarm_pymunk.run.state import initial_state
 
 
 class Recorder:

@@ -26,30 +26,35 @@ HEAVY = ("pymunk", "imageio", "matplotlib")
 """Libraries the math modules never import (DESIGN.md §3)."""
 
 PURE = (
-    "actuation.py",
+    "laws/__init__.py",
+    "robots/__init__.py",
+    "run/__init__.py",
+    "results/__init__.py",
+    "engine/__init__.py",
+    "robots/actuation.py",
     "atlas/analysis.py",
     "atlas/design.py",
-    "autorange.py",
+    "laws/autorange.py",
     "sweep/effects.py",
-    "clock.py",
-    "control.py",
-    "drive.py",
-    "drive_kernels.py",
-    "io_kernels.py",
-    "graphs.py",
-    "kernels.py",
-    "limits.py",
-    "loop.py",
-    "metrics.py",
-    "obstacle_kernels.py",
-    "obstacles.py",
-    "pairs.py",
-    "penetration.py",
-    "recorder.py",
-    "sensing.py",
-    "starts.py",
-    "state.py",
-    "timeline.py",
+    "run/clock.py",
+    "laws/control.py",
+    "robots/diffdrive.py",
+    "robots/diffdrive_kernels.py",
+    "engine/io_kernels.py",
+    "laws/graphs.py",
+    "laws/pair_kernels.py",
+    "robots/limits.py",
+    "run/loop.py",
+    "results/metrics.py",
+    "laws/obstacle_kernels.py",
+    "laws/obstacles.py",
+    "laws/pairs.py",
+    "results/penetration.py",
+    "run/recorder.py",
+    "laws/sensing.py",
+    "run/starts.py",
+    "run/state.py",
+    "run/timeline.py",
     "shapes/__init__.py",
     "shapes/analytic.py",
     "shapes/base.py",
@@ -62,7 +67,7 @@ PURE = (
 )
 """The math modules and the pure parts of the loop (paths relative to the package)."""
 
-PURE_MAY_IMPORT = ("errors.py", "result.py", "schema/", "diskcache.py")
+PURE_MAY_IMPORT = ("errors.py", "results/result.py", "schema/", "shapes/diskcache.py")
 """What pure modules may import from the package besides each other (no engine, no heavy
 I/O library; `diskcache` stores computed numpy arrays, bit for bit, and changes no result)."""
 
@@ -131,7 +136,7 @@ def test_the_lists_name_existing_files():
 
 def test_only_world_imports_pymunk():
     importers = [f for f in package_files() if imports_of(f, "pymunk")]
-    assert importers == ["world.py"], f"only world.py may import pymunk, not {importers}"
+    assert importers == ["engine/world.py"], f"only world.py may import pymunk, not {importers}"
 
 
 @pytest.mark.parametrize("rel", PURE)

@@ -12,8 +12,8 @@ import yaml
 from conftest import SCENARIOS, cli
 
 from swarm_pymunk import load_scenario
-from swarm_pymunk.autorange import FLOOR, SLACK, STEP, auto_law, fitting_spacing
 from swarm_pymunk.errors import ScenarioWarning
+from swarm_pymunk.laws.autorange import FLOOR, SLACK, STEP, auto_law, fitting_spacing
 from swarm_pymunk.shapes.analytic import Circle
 from swarm_pymunk.shapes.capacity import tangent_circle_count
 

@@ -11,7 +11,7 @@ import yaml
 from conftest import cli, cli_batch, one_error_line
 
 from swarm_pymunk import Result, load_scenario
-from swarm_pymunk.scenario import dump_scenario
+from swarm_pymunk.input.scenario import dump_scenario
 
 SMALL = {
     "name": "small",

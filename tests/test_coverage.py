@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from swarm_pymunk.metrics import COVERAGE_RADIUS, coverage
+from swarm_pymunk.results.metrics import COVERAGE_RADIUS, coverage
 from swarm_pymunk.shapes.analytic import Circle, Star
 from swarm_pymunk.shapes.distance import BoundaryCurves
 
@@ -53,7 +53,7 @@ def test_far_robots_cover_nothing_and_coverage_matches_dense_sampling_on_a_star(
 
 
 def test_a_circle_target_is_measured_on_its_own_sampling() -> None:
-    from swarm_pymunk.sim import coverage_of
+    from swarm_pymunk.run.sim import coverage_of
 
     t = np.linspace(0, 2 * np.pi, 12, endpoint=False)
     q = 5.0 * np.column_stack([np.cos(t), np.sin(t)])

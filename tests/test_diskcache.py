@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from swarm_pymunk.diskcache import cache_dir, cached_arrays
+from swarm_pymunk.shapes.diskcache import cache_dir, cached_arrays
 from swarm_pymunk.shapes.tps import fit_tps
 
 

@@ -1,6 +1,6 @@
 from pathlib import Path
 
-from swarm_pymunk.docgen import scenario_reference
+from swarm_pymunk.input.docgen import scenario_reference
 from swarm_pymunk.schema.scenario import Scenario
 
 DOC = Path(__file__).resolve().parent.parent / "docs" / "scenarios.md"

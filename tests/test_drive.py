@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from swarm_pymunk import drive
+from swarm_pymunk.robots import diffdrive as drive
 
 RNG = np.random.default_rng(13)
 PARAMS = drive.DriveParams(
@@ -152,7 +152,7 @@ def test_sampled_law_lands_the_offset_point_velocity_exactly_after_one_step():
 
 
 def test_compiled_twins_match_the_reference():
-    from swarm_pymunk import drive_kernels as nb
+    from swarm_pymunk.robots import diffdrive_kernels as nb
 
     n = 400
     theta, v, omega, u = random_state(n)
@@ -172,7 +172,7 @@ def test_compiled_twins_match_the_reference():
 
 
 def test_compiled_control_points_match_the_reference():
-    from swarm_pymunk import drive_kernels
+    from swarm_pymunk.robots import diffdrive_kernels as drive_kernels
 
     q, v, theta, omega = (RNG.normal(size=(40, 2)), RNG.normal(size=(40, 2)),
                           RNG.uniform(-7, 7, 40), RNG.normal(size=40))  # fmt: skip

@@ -4,7 +4,7 @@ import os
 
 import pytest
 
-from swarm_pymunk.files import InputFileError, read_regular, regular_file_problem
+from swarm_pymunk.input.files import InputFileError, read_regular, regular_file_problem
 
 
 def test_a_regular_file_is_read_whole(tmp_path):

@@ -13,12 +13,14 @@ import pytest
 import yaml
 from conftest import SCENARIOS
 
-from swarm_pymunk import Result, budget, load_scenario, resultdir, simulate
+from swarm_pymunk import Result, load_scenario, simulate
 from swarm_pymunk.errors import ResultDirError, ScenarioError
-from swarm_pymunk.scenario import dump_scenario, parse_set
+from swarm_pymunk.input import budget
+from swarm_pymunk.input.scenario import dump_scenario, parse_set
+from swarm_pymunk.input.yamlio import MAX_NODES, parse_yaml
+from swarm_pymunk.results import resultdir
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.sweep.spec import SweepSpec
-from swarm_pymunk.yamlio import MAX_NODES, parse_yaml
 
 SMALL = {
     "duration": 0.5,

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from swarm_pymunk import limits
+from swarm_pymunk.robots import limits
 
 
 def test_gain_factors_are_uniform_in_the_band_and_local():
@@ -74,7 +74,7 @@ def test_speed_governor_never_drives_past_the_top_speed():
 
 
 def test_compiled_speed_governor_matches_the_reference():
-    from swarm_pymunk import drive_kernels
+    from swarm_pymunk.robots import diffdrive_kernels as drive_kernels
 
     rng = np.random.default_rng(5)
     n = 300

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from swarm_pymunk import load_scenario, simulate
-from swarm_pymunk.result import Result
+from swarm_pymunk.results.result import Result
 from swarm_pymunk.sweep import load_table, run_sweep
 
 TINY = """\

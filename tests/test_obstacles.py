@@ -9,9 +9,9 @@ import pymunk
 import pytest
 
 from swarm_pymunk import ScenarioWarning, load_scenario
-from swarm_pymunk import obstacle_kernels as nb
-from swarm_pymunk import obstacles as ob
-from swarm_pymunk.world import _obstacle_shapes, _wall_shapes
+from swarm_pymunk.engine.world import _obstacle_shapes, _wall_shapes
+from swarm_pymunk.laws import obstacle_kernels as nb
+from swarm_pymunk.laws import obstacles as ob
 
 OBSTACLES = [
     {"kind": "circle", "center": [3.0, 2.0], "radius": 1.5},

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from swarm_pymunk import load_scenario
-from swarm_pymunk.obstacles import Surfaces
-from swarm_pymunk.penetration import deepest_overlap, max_penetration
-from swarm_pymunk.world import World
+from swarm_pymunk.engine.world import World
+from swarm_pymunk.laws.obstacles import Surfaces
+from swarm_pymunk.results.penetration import deepest_overlap, max_penetration
 
 NAN = float("nan")
 
@@ -113,7 +113,7 @@ def test_without_robot_collisions_chipmunk_sees_only_obstacle_contacts():
 def test_robots_that_cannot_touch_anything_make_no_arbiters():
     """Without robot collisions, obstacles or walls, World skips the arbiter read: Chipmunk
     has none to give (checked by asking it anyway), so its answer is the same 0."""
-    from swarm_pymunk.world import contact_depth
+    from swarm_pymunk.engine.world import contact_depth
 
     xy = [[0.0, 0.0], [0.52, 0.0], [0.2, 0.5]]
     sc = scenario(xy, collisions=False)

@@ -195,7 +195,7 @@ def test_removed_robots_leave_nan_and_the_rest_carry_on():
 def test_mass_mismatch_changes_transient_not_final_formation():
     from scipy.spatial.distance import directed_hausdorff
 
-    from swarm_pymunk.metrics import min_pair_distance
+    from swarm_pymunk.results.metrics import min_pair_distance
 
     def run(mass):
         return simulate(

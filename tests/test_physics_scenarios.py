@@ -17,7 +17,7 @@ import pytest
 from scipy.spatial.distance import directed_hausdorff
 from scipy.stats import spearmanr
 
-from swarm_pymunk.metrics import nearest_neighbour_distances
+from swarm_pymunk.results.metrics import nearest_neighbour_distances
 from swarm_pymunk.shapes import boundary_distance, build_shape
 
 PHYSICS = Path(__file__).resolve().parents[1] / "scenarios" / "physics"

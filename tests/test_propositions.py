@@ -4,7 +4,7 @@ import numpy as np
 from conftest import star_block_start
 
 from swarm_pymunk import load_scenario, simulate
-from swarm_pymunk.metrics import min_pair_distance
+from swarm_pymunk.results.metrics import min_pair_distance
 from swarm_pymunk.shapes import boundary_distance, build_shape
 
 STAR = {"kind": "star", "radius": 14, "amplitude": 0.2, "lobes": 5}

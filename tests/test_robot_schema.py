@@ -165,7 +165,7 @@ def test_each_key_changes_the_run(key):
 
 
 def test_check_reports_the_drive_and_the_sensed_obstacles():
-    from swarm_pymunk.checks import assumption_report
+    from swarm_pymunk.input.checks import assumption_report
 
     lines, _ = assumption_report(quiet_load(NEAR))
     assert "obstacles sensed within 2.5 m: k = 4, gain 1.0, cutoff smooth" in lines
@@ -177,7 +177,7 @@ def test_check_reports_the_drive_and_the_sensed_obstacles():
 
 
 def test_the_resolved_scenario_writes_the_auto_drive_as_it_ran():
-    from swarm_pymunk.scenario import dump_scenario, resolved_data
+    from swarm_pymunk.input.scenario import dump_scenario, resolved_data
 
     for overrides, expected in (({}, (0.22, 0.8)), ({"physics.collisions": False}, (None, None))):
         sc = quiet_load({**overrides, "duration": 0.5})

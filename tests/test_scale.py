@@ -12,7 +12,7 @@ import warnings
 
 from conftest import SCENARIOS, cli
 
-from swarm_pymunk.scenario import load_scenario
+from swarm_pymunk.input.scenario import load_scenario
 
 SCALE = SCENARIOS / "scale" / "fig4e-100k.yaml"
 

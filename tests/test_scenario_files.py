@@ -10,7 +10,7 @@ import yaml
 from conftest import SCENARIO_FILES, SCENARIOS, cli_batch, scenario_files_on_disk
 
 from swarm_pymunk import Result, ScenarioWarning, load_scenario, simulate
-from swarm_pymunk.scenario import dump_scenario
+from swarm_pymunk.input.scenario import dump_scenario
 
 FILES = sorted(SCENARIO_FILES)
 SHORT = 0.5
@@ -121,7 +121,7 @@ def test_set_and_base_resolve_as_documented(tmp_path):
     assert sc.robots.count == 6 and sc.robots.mass == 2.0  # merged over the base
     assert sc.control.damping == 3.0 and sc.control.interactions[0].range == 3.0
     assert sc.robots.start.radius == 7
-    from swarm_pymunk.scenario import ScenarioError, parse_set
+    from swarm_pymunk.input.scenario import ScenarioError, parse_set
 
     assert parse_set("robots.mass=2") == ("robots.mass", 2)
     assert parse_set("physics.collisions=false") == ("physics.collisions", False)
@@ -146,7 +146,7 @@ def test_arena_none_spelled_as_in_the_design():
 
 
 def test_simulate_reports_exactly_the_metrics_the_sweep_table_knows():
-    from swarm_pymunk.metrics import FINAL_METRICS
+    from swarm_pymunk.results.metrics import FINAL_METRICS
     from swarm_pymunk.sweep.spec import EXTRA_METRICS
 
     data = {

@@ -19,11 +19,11 @@ import numpy as np
 import pytest
 
 from swarm_pymunk import load_scenario, simulate
-from swarm_pymunk.actuation import make_drive
-from swarm_pymunk.limits import self_estimate
+from swarm_pymunk.robots.actuation import make_drive
+from swarm_pymunk.robots.limits import self_estimate
+from swarm_pymunk.run.sim import control_law, prepare
+from swarm_pymunk.run.state import initial_state
 from swarm_pymunk.shapes import build_shape
-from swarm_pymunk.sim import control_law, prepare
-from swarm_pymunk.state import initial_state
 
 N, RANGE, TICKS = 40, 3.0, 6
 

@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from swarm_pymunk.control import PairLaws, repulsion_energy
-from swarm_pymunk.pairs import CompiledPairForces, NumpyPairForces
-from swarm_pymunk.scenario import load_scenario
-from swarm_pymunk.sensing import Sensor
+from swarm_pymunk.input.scenario import load_scenario
+from swarm_pymunk.laws.control import PairLaws, repulsion_energy
+from swarm_pymunk.laws.pairs import CompiledPairForces, NumpyPairForces
+from swarm_pymunk.laws.sensing import Sensor
 
 
 def test_pairs_within_range_sorted_and_exact():

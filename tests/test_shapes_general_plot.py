@@ -6,7 +6,7 @@ import numpy as np
 from matplotlib.image import imread
 
 from swarm_pymunk.cli import main
-from swarm_pymunk.shapeplot import plot_shape
+from swarm_pymunk.render.shapeplot import plot_shape
 from swarm_pymunk.shapes import Circle
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -15,9 +15,11 @@ import numpy as np
 import pytest
 import yaml
 
-from swarm_pymunk import budget, load_scenario, simulate, store, storeread
+from swarm_pymunk import load_scenario, simulate
 from swarm_pymunk.errors import ResultDirError
-from swarm_pymunk.result import Result
+from swarm_pymunk.input import budget
+from swarm_pymunk.results import store, storeread
+from swarm_pymunk.results.result import Result
 
 SMALL = {
     "name": "small",
@@ -152,8 +154,8 @@ def test_damaged_chunk_is_refused_when_read(runs, tmp_path):
 
 
 def test_old_npz_result_directories_still_load(runs, tmp_path):
-    from swarm_pymunk import resultdir
-    from swarm_pymunk.scenario import dump_scenario
+    from swarm_pymunk.input.scenario import dump_scenario
+    from swarm_pymunk.results import resultdir
 
     mem, d = runs["memory"], tmp_path / "old"
     d.mkdir()

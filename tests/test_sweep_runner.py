@@ -359,7 +359,7 @@ def test_a_dying_worker_is_an_error_row_and_the_rest_run(sweep_dir: Path, tmp_pa
 def test_keep_trajectories_and_best_worst_videos(
     sweep_dir: Path, tmp_path: Path, monkeypatch
 ) -> None:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
     rendered: list[Path] = []
 

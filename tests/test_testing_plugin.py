@@ -13,7 +13,7 @@ import yaml
 # pytester restores sys.modules after each test that uses it; some extension modules
 # (numpy.fft via scipy, numba's parts) cannot be imported twice in one process. Import the
 # engine here, once, so that inner sessions find it already loaded.
-import swarm_pymunk.sim  # noqa: F401
+import swarm_pymunk.run.sim  # noqa: F401
 
 pytest_plugins = ["pytester"]
 
@@ -379,3 +379,27 @@ def test_run_scenario_simulates_once_and_checks_a_real_run(pytester, tiny_run):
     assert written["scenario"] == "tiny" and written["robots"] == 3
     assert written["duration"] == 1.0 and written["final_time"] == pytest.approx(1.0)
     assert written["positions"] == formation_record(tiny_run)["positions"]
+
+
+def test_the_comparison_rounds_only_the_golden(tiny_run):
+    """A robot 2e-13 m from where it was, astride a 1e-6 rounding edge, is not a 1e-6 m move.
+
+    Rounding both sides turns that change into one storage quantum, and a tolerance equal to
+    the quantum fails on it (the same run on another machine's LAPACK did). Only the stored
+    golden is rounded: the run is compared at full precision.
+    """
+    import dataclasses
+
+    from swarm_pymunk.testing import compare_golden, formation_record
+
+    def at(x: float):
+        positions = np.array(tiny_run.positions, copy=True)
+        alive = np.flatnonzero(tiny_run.alive[-1])
+        positions[-1, alive[0]] = (x, 0.25)
+        return dataclasses.replace(tiny_run, positions=positions)
+
+    edge = 2.0000005  # rounds up on one side of it, down on the other
+    golden = formation_record(at(edge + 1e-13))
+    moved = at(edge - 1e-13)
+    assert formation_record(moved)["positions"][0][0] != golden["positions"][0][0]
+    assert not compare_golden(formation_record(moved, rounded=False), golden, tolerance=1e-6)

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from swarm_pymunk import ScenarioWarning, drive, load_scenario
-from swarm_pymunk.world import World
+from swarm_pymunk import ScenarioWarning, load_scenario
+from swarm_pymunk.engine.world import World
+from swarm_pymunk.robots import diffdrive as drive
 
 IDEAL = {"wheel_friction": 10.0, "max_wheel_force": 1e4, "max_wheel_speed": 100.0}
 

@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 
 from swarm_pymunk import load_scenario, simulate
 from swarm_pymunk.errors import ScenarioWarning
-from swarm_pymunk.metrics import COVERAGE_RADIUS
+from swarm_pymunk.results.metrics import COVERAGE_RADIUS
 from swarm_pymunk.shapes.build import scenario_shapes
 from swarm_pymunk.shapes.distance import BoundaryCurves
 

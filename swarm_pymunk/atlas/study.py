@@ -19,7 +19,7 @@ from typing import Any
 
 from swarm_pymunk.atlas.analysis import Break, Level, breaking_points, interaction, level_stats
 from swarm_pymunk.atlas.design import Factor, Plan, edge_level, factors_for, plan_for
-from swarm_pymunk.scenario import load_scenario
+from swarm_pymunk.input.scenario import load_scenario
 from swarm_pymunk.sweep.effects import describe, factor_effect
 from swarm_pymunk.sweep.expand import RunSpec, expand
 from swarm_pymunk.sweep.runner import Progress, _check_runs_memory, _render_one, execute_runs
@@ -99,7 +99,7 @@ class AtlasResult:
 
 def default_out(scenario_path: str | os.PathLike[str]) -> Path:
     """renders/atlas/<scenario file stem>/."""
-    from swarm_pymunk.scenario import default_name
+    from swarm_pymunk.input.scenario import default_name
 
     return Path("renders") / "atlas" / default_name(Path(scenario_path))
 
@@ -189,7 +189,7 @@ def run_atlas(  # long: the three stages in order, each a few lines
         workers: local processes, or the LocalCluster's size.
         scheduler: None (process pool), 'local' (Dask LocalCluster) or an address.
         progress: told of every finished run, stage by stage.
-        memory_limit: bytes the runs may hold (`swarm_pymunk.budget`), or None.
+        memory_limit: bytes the runs may hold (`swarm_pymunk.input.budget`), or None.
         videos: render the best and worst runs' videos.
 
     Raises:

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 
 def cutoff_steps(result: Result) -> np.ndarray | None:
@@ -35,7 +35,7 @@ def cutoff_steps(result: Result) -> np.ndarray | None:
     edges = np.asarray(result.edges, dtype=np.int64).reshape(-1, 2)
     if rep is None and (prox is None or not len(edges)):
         return None
-    from swarm_pymunk.storeread import frame_blocks
+    from swarm_pymunk.results.storeread import frame_blocks
 
     steps = np.zeros(len(result.positions))
     for k0, block in frame_blocks(result.positions):  # a chunk at a time (long runs)

@@ -14,7 +14,7 @@ from swarm_pymunk.render.view import Box, union
 from swarm_pymunk.shapes.base import Shape
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
     from swarm_pymunk.schema.scenario import Obstacle, Scenario
 
 
@@ -153,7 +153,7 @@ def scene_bounds(result: Result, shapes: ShapeCache) -> Box:
 
 def _extent(positions: object) -> tuple[float, float, float, float] | None:
     """(x0, y0, x1, y1) of every finite position of a (T, N, 2) array, or None."""
-    from swarm_pymunk.storeread import frame_blocks
+    from swarm_pymunk.results.storeread import frame_blocks
 
     lo, hi = np.full(2, np.inf), np.full(2, -np.inf)
     for _, block in frame_blocks(positions):

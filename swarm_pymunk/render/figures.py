@@ -36,7 +36,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
     from swarm_pymunk.schema.scenario import Obstacle, Scenario
 
 __all__ = ["final_figure", "metrics_figure", "render_final", "render_metrics"]
@@ -193,7 +193,7 @@ def _draw_paths(ax: Axes, result: Result, end: _End, trajectories: bool) -> None
     """× where the drawn robots start (or were at the last switch) and their paths."""
     from matplotlib.collections import LineCollection
 
-    from swarm_pymunk.storeread import take
+    from swarm_pymunk.results.storeread import take
 
     n = int(result.positions.shape[1])
     ids = trail_subset(n, MAX_TRAILS)

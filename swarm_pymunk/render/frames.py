@@ -37,11 +37,11 @@ from swarm_pymunk.render.static import static_layer
 from swarm_pymunk.render.style import Style, robot_palette, trail_subset
 from swarm_pymunk.render.trails import Trails
 from swarm_pymunk.render.view import Box, pad_box
+from swarm_pymunk.results.storeread import frame_blocks, robots_of
 from swarm_pymunk.shapes.base import boundary_distance
-from swarm_pymunk.storeread import frame_blocks, robots_of
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 LAYERS = ("robots", "trails", "boundary", "edges", "sensing", "heatmap", "hud", "obstacles")
 """Layer names of `render.show`."""

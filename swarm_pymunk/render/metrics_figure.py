@@ -17,7 +17,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 _UP, _DOWN = "#d62728", "#1f77b4"  # markers of the cutoff's steps up and down
 

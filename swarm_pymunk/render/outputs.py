@@ -65,7 +65,7 @@ def render_outputs(
     """
     if video not in VIDEO_KINDS:
         raise ValueError(f"video: expected one of {list(VIDEO_KINDS)}, got {video!r}")
-    from swarm_pymunk.resultdir import add_files
+    from swarm_pymunk.results.resultdir import add_files
 
     out = Path(directory)
     out.mkdir(parents=True, exist_ok=True)
@@ -106,7 +106,7 @@ def render_result_dir(
         RenderError: the video encoder is missing or failed.
         ValueError: a bad size.
     """
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
     src = Path(result_dir)
     result = Result.load(src)

@@ -20,7 +20,7 @@ from swarm_pymunk.render.layout import FIT_AREA, GIF_AREA
 from swarm_pymunk.render.view import Box
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 GIF_MAX_WIDTH = 640  # px: a GIF of a scenario with an explicit render.size is scaled to this
 GIF_MAX_FPS = 15

@@ -113,7 +113,7 @@ class Repulsion(_PairLaw):
         description="δ, m: neighbours closer than this repel. auto: the spacing at which N "
         "robots fill ∂S (the Appendix's walk with circles of radius δ/2, × 0.95; capped by "
         "sensing.range), with gain, floor and a smooth cutoff chosen to spread them "
-        "(swarm_pymunk.autorange); resolved when the scenario is loaded.",
+        "(swarm_pymunk.laws.autorange); resolved when the scenario is loaded.",
     )
     exponent: Exponent = Field(4, description="k1, a positive even integer (at most 32).")
     cutoff: Literal["hard", "smooth"] = Field(
@@ -133,7 +133,7 @@ class Repulsion(_PairLaw):
         if self.floor is not None:
             return self.floor
         if self.range == "auto":
-            raise ValueError("range: auto is resolved by load_scenario (swarm_pymunk.autorange)")
+            raise ValueError("range: auto is resolved by load_scenario (laws.autorange)")
         return self.range / 20.0
 
 

@@ -13,7 +13,7 @@ import warnings
 
 import numpy as np
 
-from swarm_pymunk.files import regular_file_problem
+from swarm_pymunk.input.files import regular_file_problem
 from swarm_pymunk.shapes.outline import ShapeInputError, polyline_length
 
 MAX_IMAGE_PIXELS = 4096 * 4096

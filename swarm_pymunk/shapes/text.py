@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_pymunk.files import regular_file_problem
+from swarm_pymunk.input.files import regular_file_problem
 from swarm_pymunk.shapes.outline import ShapeInputError
 
 MAX_FONT_FILE_BYTES = 128 * 2**20

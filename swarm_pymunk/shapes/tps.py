@@ -139,7 +139,7 @@ def fit_tps(points: np.ndarray, values: np.ndarray, duplicate_tol: float = 1e-9)
     poly = np.column_stack([np.ones(m), c])
     if np.linalg.matrix_rank(poly) < 3:
         raise SingularSystemError("all constraint points lie on one straight line")
-    from swarm_pymunk.diskcache import cached_arrays
+    from swarm_pymunk.shapes.diskcache import cached_arrays
 
     # the dense solve takes seconds for a word: kept on disk under a hash of (c, b)
     coeffs = cached_arrays(
@@ -221,7 +221,7 @@ class GridField:
 
     def _node_values(self, field: TpsField, nx: int, ny: int) -> np.ndarray:
         """S at the grid's nodes (nx, ny), from the disk cache when this grid was made before."""
-        from swarm_pymunk.diskcache import cached_arrays
+        from swarm_pymunk.shapes.diskcache import cached_arrays
 
         def compute() -> dict[str, np.ndarray]:
             gx, gy = np.meshgrid(self.xs, self.ys, indexing="ij")

@@ -7,7 +7,7 @@ Results go to a SQLite store in the output directory as each run finishes; resul
 summary.md and figures are regenerated from it. See `spec` for the file format.
 """
 
-from swarm_pymunk.notebook import load_table
+from swarm_pymunk.render.notebook import load_table
 from swarm_pymunk.sweep.executors import SweepRuntimeError
 from swarm_pymunk.sweep.expand import RunSpec, SweepWarning, expand, run_id_of
 from swarm_pymunk.sweep.runner import (

@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.budget import run_estimate
 from swarm_pymunk.errors import did_you_mean
-from swarm_pymunk.scenario import ScenarioError, dump_scenario, load_scenario
+from swarm_pymunk.input.budget import run_estimate
+from swarm_pymunk.input.scenario import ScenarioError, dump_scenario, load_scenario
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.schema.walk import alternatives, dict_values, list_items, models_in
 from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample, SweepSpec, load_sweep

@@ -20,10 +20,10 @@ from typing import Any
 
 import yaml
 
-from swarm_pymunk.budget import Estimate, check, expansion_estimate, sweep_estimate
 from swarm_pymunk.errors import InputError
-from swarm_pymunk.interrupts import sigterm_as_interrupt
-from swarm_pymunk.scenario import default_name
+from swarm_pymunk.input.budget import Estimate, check, expansion_estimate, sweep_estimate
+from swarm_pymunk.input.scenario import default_name
+from swarm_pymunk.run.interrupts import sigterm_as_interrupt
 from swarm_pymunk.sweep.executors import ExecutorHandle, SweepRuntimeError, open_executor
 from swarm_pymunk.sweep.expand import RunSpec, count_runs, expand
 from swarm_pymunk.sweep.spec import SweepSpec, load_sweep
@@ -86,13 +86,13 @@ class SweepSummary:
 
     def dataframe(self) -> Any:
         """results.csv as a pandas DataFrame (pandas is optional: `notebook.load_table`)."""
-        from swarm_pymunk.notebook import load_table
+        from swarm_pymunk.render.notebook import load_table
 
         return load_table(self.csv_path)
 
     def _repr_html_(self) -> str:
         """Jupyter's view: summary.md with its figures embedded."""
-        from swarm_pymunk.notebook import markdown_html
+        from swarm_pymunk.render.notebook import markdown_html
 
         return markdown_html(self.summary_path.read_text(), self.out)
 
@@ -283,7 +283,7 @@ def run_sweep(
         scheduler: None for a local process pool, 'local' for a loopback dask LocalCluster,
             or a dask scheduler address such as 'tcp://host:8786'.
         progress: told of every finished run (default: nothing is reported).
-        memory_limit: bytes the sweep may hold (`swarm_pymunk.budget`), checked before the
+        memory_limit: bytes the sweep may hold (`swarm_pymunk.input.budget`), checked before the
             expansion (by run count) and before any run (largest run × parallel runs);
             None for no check.
 
@@ -507,7 +507,7 @@ def _videos(
 
 def _render_one(out_dir: Path, row: dict[str, Any], rs: RunSpec) -> str:
     """Render one run's video (re-simulating it if its trajectory was not kept)."""
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
     run_dir = out_dir / "runs" / row["run_id"]
     video = run_dir / "video.mp4"

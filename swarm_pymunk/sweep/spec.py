@@ -30,8 +30,9 @@ from pydantic import Field, PrivateAttr, ValidationError, field_validator, model
 from pydantic_core import PydanticCustomError
 
 from swarm_pymunk.errors import did_you_mean
-from swarm_pymunk.metrics import FINAL_METRICS
-from swarm_pymunk.scenario import ScenarioError, error_key_path
+from swarm_pymunk.input.scenario import ScenarioError, error_key_path
+from swarm_pymunk.input.yamlio import line_of, read_yaml_file
+from swarm_pymunk.results.metrics import FINAL_METRICS
 from swarm_pymunk.schema.common import (
     FiniteFloat,
     Model,
@@ -40,7 +41,6 @@ from swarm_pymunk.schema.common import (
     PositiveInt,
 )
 from swarm_pymunk.schema.walk import alternatives, dict_values, models_in
-from swarm_pymunk.yamlio import line_of, read_yaml_file
 
 __all__ = [
     "EXTRA_METRICS",

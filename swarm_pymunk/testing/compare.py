@@ -21,7 +21,7 @@ from scipy.spatial import cKDTree
 from scipy.spatial.distance import directed_hausdorff
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
     from swarm_pymunk.shapes.base import Shape
 
 __all__ = [

@@ -31,11 +31,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from swarm_pymunk.files import InputFileError, read_regular
+from swarm_pymunk.input.files import InputFileError, read_regular
 from swarm_pymunk.testing.compare import compare_formations
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 __all__ = [
     "DEFAULT_TOLERANCE",
@@ -119,10 +119,17 @@ def _plain(v: Any) -> Any:
     return str(v)
 
 
-def formation_record(result: Result) -> dict[str, Any]:
-    """What a golden stores about `result` (see the module docstring), as builtins."""
+def formation_record(result: Result, *, rounded: bool = True) -> dict[str, Any]:
+    """What a golden stores about `result` (see the module docstring), as builtins.
+
+    `rounded=False` keeps the positions at full precision: the record a run is compared
+    with, so that the golden's own rounding (<= 7.1e-7 m) is the only one in the comparison
+    (rounding both sides can turn a 1e-12 m change into a 1e-6 m step).
+    """
     alive = np.asarray(result.alive[-1], dtype=bool)
-    pos = np.round(np.asarray(result.positions[-1], dtype=np.float64)[alive], POSITION_DECIMALS)
+    pos = np.asarray(result.positions[-1], dtype=np.float64)[alive]
+    if rounded:
+        pos = np.round(pos, POSITION_DECIMALS)
     pos = pos + 0.0  # no -0.0 in the file
     metrics = {k: _plain(v) for k, v in sorted(result.metrics.items()) if k not in SKIPPED_METRICS}
     scenario = result.scenario

@@ -38,7 +38,7 @@ from swarm_pymunk.testing.golden import (
 )
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 __all__ = ["FormationRegression", "ScenarioRunner"]
 
@@ -244,7 +244,7 @@ class FormationRegression:
             dump_golden(golden, record, test_file)
             pytest.fail(f"File not found in data directory, created:\n- {golden}", pytrace=False)
         problems = compare_golden(
-            record,
+            formation_record(result, rounded=False),
             self._load(golden, record, test_file),
             tolerance=tolerance,
             frame=float(result.scenario.record.every),

@@ -103,7 +103,7 @@ def scenario_reference() -> str:
     return "\n".join(out).rstrip() + "\n"
 
 
-if __name__ == "__main__":  # python -m swarm_pymunk.docgen, as before: the command prints
+if __name__ == "__main__":  # python -m swarm_pymunk.input.docgen, as before: the command prints
     from swarm_pymunk.cli import main
 
     raise SystemExit(main(["schema", "--markdown"]))

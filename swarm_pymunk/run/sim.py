@@ -24,17 +24,19 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.actuation import make_drive
-from swarm_pymunk.clock import Clock
-from swarm_pymunk.control import ControlLaw, Localisation, ObstacleSensing, PairLaws
 from swarm_pymunk.errors import ScenarioError
-from swarm_pymunk.graphs import build_graph, infeasible_edges
-from swarm_pymunk.interrupts import GracefulStop
-from swarm_pymunk.loop import BlowUp, Loop
-from swarm_pymunk.metrics import coverage, edge_lengths, final_metrics
-from swarm_pymunk.obstacles import ObstacleLaw, Surfaces
-from swarm_pymunk.pairs import make_pair_forces
-from swarm_pymunk.recorder import (
+from swarm_pymunk.laws.control import ControlLaw, Localisation, ObstacleSensing, PairLaws
+from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
+from swarm_pymunk.laws.obstacles import ObstacleLaw, Surfaces
+from swarm_pymunk.laws.pairs import make_pair_forces
+from swarm_pymunk.laws.sensing import Sensor
+from swarm_pymunk.results.metrics import coverage, edge_lengths, final_metrics
+from swarm_pymunk.results.result import Result
+from swarm_pymunk.robots.actuation import make_drive
+from swarm_pymunk.run.clock import Clock
+from swarm_pymunk.run.interrupts import GracefulStop
+from swarm_pymunk.run.loop import BlowUp, Loop
+from swarm_pymunk.run.recorder import (
     FrameSink,
     MemoryRecorder,
     Recording,
@@ -42,14 +44,12 @@ from swarm_pymunk.recorder import (
     build_result,
     scenario_tracks,
 )
-from swarm_pymunk.result import Result
+from swarm_pymunk.run.starts import draw_per_robot, overlapping_pairs, start_positions
+from swarm_pymunk.run.state import initial_state
+from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.schema.scenario import Scenario
-from swarm_pymunk.sensing import Sensor
 from swarm_pymunk.shapes.base import Shape, boundary_distance
 from swarm_pymunk.shapes.build import ShapeCache, scenario_shapes
-from swarm_pymunk.starts import draw_per_robot, overlapping_pairs, start_positions
-from swarm_pymunk.state import initial_state
-from swarm_pymunk.timeline import Timeline
 
 
 @dataclass(frozen=True, slots=True)
@@ -116,7 +116,7 @@ def _check_start(scenario: Scenario, start: np.ndarray, radii: np.ndarray) -> No
             f"robots {i} and {j} overlap: centres {d:.4g} m apart, radii sum "
             f"{radii[i] + radii[j]:.4g} m{more}",
         )
-    from swarm_pymunk.world import overlapping_obstacles
+    from swarm_pymunk.engine.world import overlapping_obstacles
 
     hit = overlapping_obstacles(scenario, start, radii)
     if hit:
@@ -183,7 +183,7 @@ def build_loop(
 
 def make_world(scenario: Scenario, setup: Setup) -> Any:
     """The pymunk world of a prepared run."""
-    from swarm_pymunk.world import World
+    from swarm_pymunk.engine.world import World
 
     s = setup
     return World(scenario, s.start, s.radii, s.masses, s.frictions, s.elasticities)
@@ -290,10 +290,10 @@ def _stream_recorder(scenario: Scenario, setup: Setup, out: Path) -> StreamRecor
     """A recorder streaming into `out/trajectory.zarr` (`out` begun as a run if it is not)."""
     import hashlib
 
-    from swarm_pymunk.result import begin_run, is_begun
-    from swarm_pymunk.scenario import dump_scenario
-    from swarm_pymunk.store import STORE
-    from swarm_pymunk.storeio import open_writer
+    from swarm_pymunk.input.scenario import dump_scenario
+    from swarm_pymunk.results.result import begin_run, is_begun
+    from swarm_pymunk.results.store import STORE
+    from swarm_pymunk.results.storeio import open_writer
 
     sha = hashlib.sha256(dump_scenario(scenario).encode()).hexdigest()
     if not is_begun(out, sha):
@@ -468,7 +468,7 @@ def coverage_of(shape: Shape, q: np.ndarray) -> float:
 def _progress_bar(scenario: Scenario, progress: bool) -> Any:
     if not progress:
         return None
-    from swarm_pymunk.progress import ProgressBar
+    from swarm_pymunk.run.progress import ProgressBar
 
     return ProgressBar(scenario.name, scenario.n_steps, scenario.physics.dt)
 
@@ -478,7 +478,7 @@ def _manifest(scenario: Scenario, wall: float, setup: float | None = None) -> di
     import datetime
 
     from swarm_pymunk import __version__
-    from swarm_pymunk.world import engine_versions
+    from swarm_pymunk.engine.world import engine_versions
 
     return {
         "package": "swarm_pymunk",

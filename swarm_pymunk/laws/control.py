@@ -23,15 +23,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from swarm_pymunk import obstacle_kernels, obstacles
-from swarm_pymunk.kernels import ProximityParams, RepulsionParams, shape_command
-from swarm_pymunk.limits import DelayLine, self_estimate
-from swarm_pymunk.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
+from swarm_pymunk.laws import obstacle_kernels, obstacles
+from swarm_pymunk.laws.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
+from swarm_pymunk.laws.pair_kernels import ProximityParams, RepulsionParams, shape_command
+from swarm_pymunk.robots.limits import DelayLine, self_estimate
 from swarm_pymunk.schema.scenario import Control, Proximity, Repulsion
 from swarm_pymunk.shapes.base import Shape
 
 if TYPE_CHECKING:
-    from swarm_pymunk.pairs import PairForces, PairTerms
+    from swarm_pymunk.laws.pairs import PairForces, PairTerms
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

@@ -23,9 +23,9 @@ import yaml
 from pydantic import ValidationError
 
 from swarm_pymunk.errors import ScenarioError, ScenarioWarning, did_you_mean
+from swarm_pymunk.input.yamlio import Lines, dotted, line_of, parse_yaml, read_yaml_file
 from swarm_pymunk.schema.scenario import ObstacleRepulsion, Proximity, Repulsion, Scenario
 from swarm_pymunk.schema.walk import alternatives, dict_values, list_items, models_in
-from swarm_pymunk.yamlio import Lines, dotted, line_of, parse_yaml, read_yaml_file
 
 __all__ = [
     "MAX_BASE_DEPTH",
@@ -220,8 +220,8 @@ def _warn_if_mass_is_scaled_away(scenario: Scenario) -> None:
 
 
 def _resolve_auto(scenario: Scenario, data: Any, lines: Lines, source: str) -> Scenario:
-    """`range: auto` repulsions made numbers (`swarm_pymunk.autorange`)."""
-    from swarm_pymunk.autorange import resolve_auto
+    """`range: auto` repulsions made numbers (`swarm_pymunk.laws.autorange`)."""
+    from swarm_pymunk.laws.autorange import resolve_auto
 
     raw = (data.get("control") or {}).get("interactions") or []
     given = {i: set(ix) for i, ix in enumerate(raw) if isinstance(ix, dict)}

@@ -1,4 +1,4 @@
-"""Compiled (numba) twins of `swarm_pymunk.drive` and of the point robots' speed governor.
+"""Compiled (numba) twins of `robots.diffdrive` and of the point robots' speed governor.
 
 The numpy functions in `drive` and `limits` are the reference and carry the derivation;
 these compute the same values (tested to 1e-12) for the per-step plant, the wheel commands
@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numba import njit
 
-from swarm_pymunk.drive import DriveParams, Wrench
+from swarm_pymunk.robots.diffdrive import DriveParams, Wrench
 
 
 def _vector(a: np.ndarray) -> np.ndarray:

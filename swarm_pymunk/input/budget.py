@@ -183,8 +183,8 @@ def _frame_bytes(scenario: Scenario) -> int:
 
 def chunk_frames(scenario: Scenario) -> int:
     """C, frames per chunk of a streamed run (`store.chunk_frames`)."""
-    from swarm_pymunk.store import ArraySpec
-    from swarm_pymunk.store import chunk_frames as frames_of
+    from swarm_pymunk.results.store import ArraySpec
+    from swarm_pymunk.results.store import chunk_frames as frames_of
 
     return frames_of([ArraySpec("positions", "<f8", (scenario.robots.count, 2), ())])
 

@@ -18,9 +18,9 @@ from typing import Protocol
 
 import numpy as np
 
-from swarm_pymunk import kernels
-from swarm_pymunk.control import PairLaws, repulsion_energy
-from swarm_pymunk.sensing import Sensed, Sensor, stream_hash
+from swarm_pymunk.laws import pair_kernels as kernels
+from swarm_pymunk.laws.control import PairLaws, repulsion_energy
+from swarm_pymunk.laws.sensing import Sensed, Sensor, stream_hash
 
 
 @dataclass(frozen=True, slots=True)

@@ -325,7 +325,7 @@ class StoreWriter:  # long: one durable writer (layout, chunk groups, its thread
 
     def open(self) -> tuple[dict[str, Any], Any]:
         """The finished store's per-frame arrays (lazy) but the series; the series by name."""
-        from swarm_pymunk.storeread import StoreReader
+        from swarm_pymunk.results.storeread import StoreReader
 
         reader = StoreReader(self.root)
         arrays = {s.name: reader.frames_of(s.name) for s in self.specs if s.name != "series"}

@@ -15,13 +15,20 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from swarm_pymunk import resultdir
 from swarm_pymunk.errors import ResultDirError
-from swarm_pymunk.store import LEDGER, STORE, ArraySpec, StoreWriter, chunk_frames, ledger_of
-from swarm_pymunk.storeread import StoreReader
+from swarm_pymunk.results import resultdir
+from swarm_pymunk.results.store import (
+    LEDGER,
+    STORE,
+    ArraySpec,
+    StoreWriter,
+    chunk_frames,
+    ledger_of,
+)
+from swarm_pymunk.results.storeread import StoreReader
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 __all__ = ["load_killed", "load_stored", "open_writer", "store_records", "write_store"]
 
@@ -39,7 +46,7 @@ def open_writer(
     bound_to: str,
 ) -> StoreWriter:
     """A threaded StoreWriter for a run recording `tracks` (`recorder.Track`s)."""
-    from swarm_pymunk.metrics import SERIES
+    from swarm_pymunk.results.metrics import SERIES
 
     specs = [ArraySpec(t.name, t.dtype, t.row(n_robots), t.dims) for t in tracks]
     return StoreWriter(
@@ -49,7 +56,7 @@ def open_writer(
 
 def _specs(result: Result) -> tuple[list[ArraySpec], dict[str, Any], list[str]]:
     """The store layout of a Result's arrays: specs, the arrays by name, series names."""
-    from swarm_pymunk.result import FRAME_ARRAYS
+    from swarm_pymunk.results.result import FRAME_ARRAYS
 
     t = len(result.times)
     arrays: dict[str, Any] = {"times": np.asarray(result.times, dtype=np.float64)}
@@ -158,7 +165,7 @@ def _build(
     cls: type[Result], src: Path, reader: StoreReader, manifest: dict[str, Any], **extra: Any
 ) -> Result:
     """A lazy Result over a store's arrays."""
-    from swarm_pymunk.result import read_scenario
+    from swarm_pymunk.results.result import read_scenario
 
     n = int(reader.arrays["alive"]["row"][0]) if "alive" in reader.arrays else 0
     empty = np.zeros((0, n, 2), dtype=np.float32)
@@ -188,7 +195,7 @@ def _static(reader: StoreReader, name: str, default: np.ndarray) -> np.ndarray:
 
 def load_stored(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
     """A saved directory's Result (the other data files already verified)."""
-    from swarm_pymunk.result import read_json
+    from swarm_pymunk.results.result import read_json
 
     reader = _reader(src, manifest)
     return _build(

@@ -8,7 +8,7 @@ the floor drag, applied as `Space.damping` = exp(−γ), i.e. v ← v·exp(−γ
 
 Robot models (`robots.model`): `point` robots take a force at the centre (`write_forces`);
 `diffdrive` robots take two wheel forces, turned into a force and a torque by the pure
-`swarm_pymunk.drive` (motor curve, traction) every physics step (`apply_wheels`), headings and
+`robots.diffdrive` (motor curve, traction) every physics step (`apply_wheels`), headings and
 angular velocities read and torques written through `pymunk.batch` as well.
 """
 
@@ -20,9 +20,9 @@ import numpy as np
 import pymunk
 import pymunk.batch as batch
 
-from swarm_pymunk.drive import DriveParams, Wrench
-from swarm_pymunk.drive_kernels import wheel_wrench
-from swarm_pymunk.io_kernels import unpack_pose
+from swarm_pymunk.engine.io_kernels import unpack_pose
+from swarm_pymunk.robots.diffdrive import DriveParams, Wrench
+from swarm_pymunk.robots.diffdrive_kernels import wheel_wrench
 from swarm_pymunk.schema.scenario import (
     BoxObstacle,
     CircleObstacle,
@@ -211,7 +211,7 @@ class World:
     ) -> Wrench:
         """Diff-drive robots: turn wheel commands [F_L, F_R] (N, 2), N, into the step's wrench.
 
-        Applies the motor curve and traction of `swarm_pymunk.drive.wheel_wrench` (its
+        Applies the motor curve and traction of `swarm_pymunk.robots.diffdrive.wheel_wrench` (its
         compiled twin) with the true masses and inertias at the pose (v (N, 2), θ (N,),
         ω (N,)) given, or read now (one batch call) when None, and writes force and torque
         (one batch call). Call once before every physics step; removed robots get 0.

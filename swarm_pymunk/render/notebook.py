@@ -21,10 +21,10 @@ import re
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from swarm_pymunk.metrics import HEADLINE_METRICS
+from swarm_pymunk.results.metrics import HEADLINE_METRICS
 
 if TYPE_CHECKING:
-    from swarm_pymunk.result import Result
+    from swarm_pymunk.results.result import Result
 
 __all__ = ["VIDEO_MAX", "load_table", "markdown_html", "result_html"]
 

@@ -24,8 +24,8 @@ from typing import Any
 import numpy as np
 
 from swarm_pymunk.errors import ResultDirError
-from swarm_pymunk.files import InputFileError, read_regular
-from swarm_pymunk.store import LEDGER, chunk_key, codec, digest, ledger_of
+from swarm_pymunk.input.files import InputFileError, read_regular
+from swarm_pymunk.results.store import LEDGER, chunk_key, codec, digest, ledger_of
 
 __all__ = [
     "FrameArray",

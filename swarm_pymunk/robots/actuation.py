@@ -34,10 +34,11 @@ from typing import Protocol
 
 import numpy as np
 
-from swarm_pymunk import drive_kernels, limits
-from swarm_pymunk.drive import DriveParams, Wrench
+from swarm_pymunk.robots import diffdrive_kernels as drive_kernels
+from swarm_pymunk.robots import limits
+from swarm_pymunk.robots.diffdrive import DriveParams, Wrench
+from swarm_pymunk.run.state import TickState
 from swarm_pymunk.schema.scenario import Scenario
-from swarm_pymunk.state import TickState
 
 
 class Engine(Protocol):

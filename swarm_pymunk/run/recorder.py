@@ -18,8 +18,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from swarm_pymunk.metrics import SERIES
-from swarm_pymunk.result import Result
+from swarm_pymunk.results.metrics import SERIES
+from swarm_pymunk.results.result import Result
 from swarm_pymunk.schema.scenario import Scenario
 
 

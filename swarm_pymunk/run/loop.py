@@ -19,15 +19,15 @@ from typing import Protocol
 
 import numpy as np
 
-from swarm_pymunk.actuation import Drive
-from swarm_pymunk.clock import Clock
-from swarm_pymunk.control import ControlLaw, ControlOutput, proximity_energy
-from swarm_pymunk.kernels import min_pair_distance, state_within
-from swarm_pymunk.metrics import Tally, energy, frame_series
-from swarm_pymunk.recorder import Frame, FrameSink
+from swarm_pymunk.laws.control import ControlLaw, ControlOutput, proximity_energy
+from swarm_pymunk.laws.pair_kernels import min_pair_distance, state_within
+from swarm_pymunk.results.metrics import Tally, energy, frame_series
+from swarm_pymunk.robots.actuation import Drive
+from swarm_pymunk.run.clock import Clock
+from swarm_pymunk.run.recorder import Frame, FrameSink
+from swarm_pymunk.run.state import TickState
+from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.shapes.base import Shape, boundary_distance
-from swarm_pymunk.state import TickState
-from swarm_pymunk.timeline import Timeline
 
 
 class BlowUp(RuntimeError):

@@ -2,7 +2,7 @@
 
 Robot–robot: r_i + r_j − ‖q_i − q_j‖ over the pairs closer than 2 r_max (a KD-tree);
 robot–surface: r_i − d_ik with d the signed centre-to-surface distance of
-`swarm_pymunk.obstacles` (so a robot whose centre is inside an obstacle overlaps by more than
+`swarm_pymunk.laws.obstacles` (so a robot whose centre is inside an obstacle overlaps by more than
 its radius). Chipmunk lets touching shapes overlap by `physics.collision_slop` by design and
 corrects deeper overlaps over a few steps; what this measures is how far the actuators and the
 solver together let the bodies sink into each other.
@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from swarm_pymunk.obstacle_kernels import signed_distances
-from swarm_pymunk.obstacles import Surfaces
+from swarm_pymunk.laws.obstacle_kernels import signed_distances
+from swarm_pymunk.laws.obstacles import Surfaces
 
 
 @dataclass(frozen=True, slots=True)

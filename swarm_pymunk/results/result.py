@@ -3,10 +3,10 @@
 Directory layout: `scenario.yaml` (fully resolved), `manifest.json`, `metrics.json`,
 `events.json`, `trajectory.zarr` (the recorded arrays: `times`, `positions`, `velocities`,
 `forces`, `alive`, the per-frame `series`, and `edges`, `radii`, `masses`; a Zarr store
-written chunk by chunk as the run goes, `swarm_pymunk.store`), plus the videos and figures
+written chunk by chunk as the run goes, `swarm_pymunk.results.store`), plus the videos and figures
 that were asked for. Every file is written atomically and the manifest last, listing what
 it vouches for (for the store: its ledger, which names every chunk with its sha256);
-`Result.load` refuses a directory whose files do not match it (`swarm_pymunk.resultdir`).
+`Result.load` refuses a directory whose files do not match it (`swarm_pymunk.results.resultdir`).
 Result directories of 0.1 hold `trajectory.npz` instead; `Result.load` still reads them.
 
 A Result loaded from a directory (or returned by `simulate(..., out=DIR)`) reads its
@@ -27,9 +27,9 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk import resultdir
 from swarm_pymunk.errors import ResultDirError, ScenarioWarning
-from swarm_pymunk.files import InputFileError, read_regular
+from swarm_pymunk.input.files import InputFileError, read_regular
+from swarm_pymunk.results import resultdir
 from swarm_pymunk.schema.scenario import Scenario
 
 _ARRAYS = ("times", "positions", "velocities", "forces", "alive", "edges")
@@ -96,7 +96,7 @@ class Result:
 
     def _repr_html_(self) -> str:
         """Jupyter's view: final figure, metrics table, the saved video (`notebook`)."""
-        from swarm_pymunk.notebook import result_html
+        from swarm_pymunk.render.notebook import result_html
 
         return result_html(self)
 
@@ -122,7 +122,7 @@ class Result:
 
     def trajectory_digest(self) -> str:
         """sha256 hex of the positions' bytes (float64, C order), read a chunk at a time."""
-        from swarm_pymunk.storeread import frame_blocks
+        from swarm_pymunk.results.storeread import frame_blocks
 
         h = hashlib.sha256()
         for _, block in frame_blocks(self.positions):
@@ -142,8 +142,8 @@ class Result:
             ResultDirError: `directory` is a file, or a non-empty directory that is not a
                 result directory.
         """
-        from swarm_pymunk.scenario import dump_scenario
-        from swarm_pymunk.storeio import store_records, write_store
+        from swarm_pymunk.input.scenario import dump_scenario
+        from swarm_pymunk.results.storeio import store_records, write_store
 
         out = Path(directory)
         root = out / STORE
@@ -179,7 +179,7 @@ class Result:
                 (one line naming the file and what to do).
             ScenarioError: the saved scenario.yaml is not a valid scenario.
         """
-        from swarm_pymunk.storeio import load_killed, load_stored
+        from swarm_pymunk.results.storeio import load_killed, load_stored
 
         src = Path(directory)
         manifest = resultdir.read_manifest(src)
@@ -206,7 +206,7 @@ def _same_path(a: Path | None, b: Path) -> bool:
 
 def read_scenario(src: Path) -> Scenario:
     """The saved scenario.yaml of a result directory (the run's warnings silenced)."""
-    from swarm_pymunk.scenario import load_scenario
+    from swarm_pymunk.input.scenario import load_scenario
 
     with warnings.catch_warnings():  # the run gave its warnings when it ran
         warnings.simplefilter("ignore", ScenarioWarning)
@@ -274,7 +274,7 @@ def mark_running(directory: str | os.PathLike[str], scenario: Scenario) -> None:
     `resultdir.claim` must have made the directory ready.
     """
     from swarm_pymunk import __version__
-    from swarm_pymunk.scenario import dump_scenario
+    from swarm_pymunk.input.scenario import dump_scenario
 
     out = Path(directory)
     files = {

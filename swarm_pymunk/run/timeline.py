@@ -12,11 +12,11 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.clock import Clock
-from swarm_pymunk.control import ControlOutput
+from swarm_pymunk.laws.control import ControlOutput
+from swarm_pymunk.run.clock import Clock
+from swarm_pymunk.run.state import TickState
 from swarm_pymunk.schema.scenario import Exploration, Kick, RemoveRobots, ScheduleEntry
 from swarm_pymunk.shapes.base import first_order_distance
-from swarm_pymunk.state import TickState
 
 Distance = Callable[[int, np.ndarray], np.ndarray]
 """distance(target, q) -> (M,) distance of positions q (M, 2) to that target's ∂S, m."""

@@ -1,4 +1,4 @@
-"""Compiled (numba) twins of `swarm_pymunk.obstacles`: one pass over robots, surfaces inside.
+"""Compiled (numba) twins of `swarm_pymunk.laws.obstacles`: one pass over robots, surfaces inside.
 
 The numpy functions in `obstacles` are the reference; these give the same values up to
 rounding (tested to 1e-12) at a fraction of the cost: at 10,000 robots and nine surfaces the
@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numba import njit
 
-from swarm_pymunk.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
+from swarm_pymunk.laws.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
 
 
 def pack(surfaces: Surfaces) -> tuple[np.ndarray, ...]:

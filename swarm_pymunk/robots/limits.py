@@ -1,6 +1,6 @@
 """Actuator and sensing imperfections of issue 13, as pure numpy, seeded and local.
 
-Every draw comes from the counter-based hash of `swarm_pymunk.sensing` keyed by (seed, tick,
+Every draw comes from the counter-based hash of `swarm_pymunk.laws.sensing` keyed by (seed, tick,
 robot, component, stream), so robot i's noise never depends on other robots, on N or on the
 order of evaluation — the locality test of the sensing layer holds for these too.
 
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_pymunk.sensing import pair_uniforms
+from swarm_pymunk.laws.sensing import pair_uniforms
 
 # hash streams; sensing uses 1 (dropout), 2 and 3 (noise)
 _GAIN, _ACT_R, _ACT_A, _SELF_R, _SELF_A = 11, 12, 13, 14, 15

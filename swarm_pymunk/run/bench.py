@@ -31,10 +31,10 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.control import ControlOutput
-from swarm_pymunk.scenario import load_scenario
+from swarm_pymunk.input.scenario import load_scenario
+from swarm_pymunk.laws.control import ControlOutput
+from swarm_pymunk.run.sim import Setup, build_loop, make_world, simulate
 from swarm_pymunk.schema.scenario import Scenario
-from swarm_pymunk.sim import Setup, build_loop, make_world, simulate
 
 MODELS = {
     "point": {"kind": "point"},
@@ -255,7 +255,7 @@ def run_bench(
     for n in sizes:
         if n <= CONVERGING_UP_TO:
             rows.append(bench_row(n, "point", case="converging"))
-    from swarm_pymunk.world import engine_versions
+    from swarm_pymunk.engine.world import engine_versions
 
     machine = {
         "python": platform.python_version(),

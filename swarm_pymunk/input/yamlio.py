@@ -26,7 +26,7 @@ from typing import Any
 import yaml
 
 from swarm_pymunk.errors import ScenarioError
-from swarm_pymunk.files import InputFileError, read_regular
+from swarm_pymunk.input.files import InputFileError, read_regular
 
 __all__ = [
     "MAX_DEPTH",

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from swarm_pymunk.errors import ResultDirError
-from swarm_pymunk.files import InputFileError, read_regular, regular_file_problem
+from swarm_pymunk.input.files import InputFileError, read_regular, regular_file_problem
 
 __all__ = [
     "DATA_FILES",
@@ -283,7 +283,7 @@ def _clear(directory: Path) -> None:
     # between leaves a directory that is still ours, and refused by readers (files missing).
     for name in [n for n in _ours(manifest) if n != MANIFEST]:
         if name == STORE:  # a directory: removed only when it is a store of ours
-            from swarm_pymunk.store import remove_store
+            from swarm_pymunk.results.store import remove_store
 
             remove_store(directory / name)
             continue
