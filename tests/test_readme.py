@@ -1,9 +1,11 @@
-"""The README's examples, run as a reader would run them: its code blocks are read from the
-README itself (not copied here), so an example that drifts from the package fails."""
+"""The documentation's examples, run as a reader would run them: each code block is read from
+the page it is on (the README or a page of docs/), not copied here, so an example that drifts
+from the package, or a page that loses it, fails."""
 
 from __future__ import annotations
 
 import re
+import shlex
 import subprocess
 import sys
 import textwrap
@@ -13,17 +15,17 @@ import pytest
 import yaml
 from conftest import ROOT, SCENARIOS, cli
 
-README = (ROOT / "README.md").read_text()
 
-
-def block(lang: str, starts: str) -> str:
-    """The README's one ```lang block whose first line starts with `starts`."""
+def block(lang: str, starts: str, page: str = "README.md") -> str:
+    """The one ```lang block of `page` (relative to the repository) whose first line starts
+    with `starts`."""
+    text = (ROOT / page).read_text()
     found = [
         m.group(1)
-        for m in re.finditer(rf"```{lang}\n(.*?)```", README, re.S)
+        for m in re.finditer(rf"```{lang}\n(.*?)```", text, re.S)
         if m.group(1).startswith(starts)
     ]
-    assert len(found) == 1, f"README: {len(found)} {lang} blocks start with {starts!r}"
+    assert len(found) == 1, f"{page}: {len(found)} {lang} blocks start with {starts!r}"
     return found[0]
 
 
@@ -51,8 +53,48 @@ def test_the_quick_start_python_example_runs_and_saves(tmp_path):
     assert (saved / "final.png").stat().st_size > 0
 
 
+def test_the_home_pages_python_example_prints_what_its_comments_say(tmp_path):
+    code = block(
+        "python", "from swarm_pymunk import Result, load_scenario, simulate", "docs/index.md"
+    )
+    said = [line.split("#", 1)[1].strip() for line in code.splitlines() if "print(" in line]
+    assert len(said) == 2
+    r = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=project(tmp_path),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines() == said
+    assert (tmp_path / "renders" / "fig4c-10s" / "manifest.json").is_file()
+
+
+def test_the_readme_command_tour_names_real_commands_options_and_files():
+    """Every line of the README's tour: its command exists, each option it uses is in that
+    command's --help, each scenario file it names is shipped."""
+    lines = block("bash", "swarm-pymunk run scenarios/paper/fig4e-star-both.yaml").splitlines()
+    words = [shlex.split(line.split("#", 1)[0]) for line in lines]
+    assert {w[1] for w in words} == {
+        "run", "check", "render", "shape", "sweep", "atlas", "schema", "bench"
+    }  # fmt: skip
+    helps = {}
+    for w in words:
+        assert w[0] == "swarm-pymunk", w
+        if w[1] not in helps:
+            r = cli(w[1], "--help")
+            assert r.returncode == 0, (w, r.stderr)
+            helps[w[1]] = r.stdout
+        for arg in w[2:]:
+            if arg.startswith("--"):
+                assert arg.split("=")[0] in helps[w[1]], (w, arg)
+            elif arg.startswith("scenarios/"):
+                assert (ROOT / arg).is_file(), arg
+
+
 def test_the_scenario_file_example_checks_and_runs(tmp_path):
-    text = block("yaml", "name: my-star")
+    text = block("yaml", "name: my-star", "docs/scenario-files.md")
     (tmp_path / "my-star.yaml").write_text(text)
     r = cli("check", "my-star.yaml", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
@@ -67,7 +109,7 @@ def test_the_scenario_file_example_checks_and_runs(tmp_path):
 
 def test_the_shape_examples_check(tmp_path):
     """Each one-line `shape:` example that needs no file of the reader's own."""
-    lines = block("yaml", "shape: {kind: text").splitlines()
+    lines = block("yaml", "shape: {kind: text", "docs/shapes.md").splitlines()
     base = {"name": "shapes", "robots": {"count": 8, "start": {"kind": "ring", "radius": 20}}}
     checked = 0
     for line in lines:
@@ -83,8 +125,8 @@ def test_the_shape_examples_check(tmp_path):
 
 
 def test_the_sweep_file_example_runs_shortened(tmp_path):
-    """The README's sweep file, its duration cut to 0.3 s, through the command."""
-    text = block("yaml", "base: ../paper/fig4e-star-both.yaml")
+    """The sweep file of the Sweeps page, its duration cut to 0.3 s, through the command."""
+    text = block("yaml", "base: ../paper/fig4e-star-both.yaml", "docs/sweeps.md")
     text = re.sub(r"(?m)^duration: \S+", "duration: 0.3", text)
     project(tmp_path)
     sweeps = tmp_path / "mine"
@@ -99,7 +141,7 @@ def test_the_sweep_file_example_runs_shortened(tmp_path):
 
 @pytest.fixture
 def user_project(tmp_path: Path) -> Path:
-    """The README's test module in a user's project with a ring scenario of their own."""
+    """The Regression page's test module in a user's project with a ring scenario of their own."""
     (tmp_path / "scenarios").mkdir()
     ring = {
         "name": "ring",
@@ -111,7 +153,7 @@ def user_project(tmp_path: Path) -> Path:
     }
     (tmp_path / "scenarios" / "ring.yaml").write_text(yaml.safe_dump(ring))
     (tmp_path / "tests").mkdir()
-    code = block("python", "# tests/test_my_formations.py")
+    code = block("python", "# tests/test_my_formations.py", "docs/regression.md")
     (tmp_path / "tests" / "test_my_formations.py").write_text(textwrap.dedent(code))
     return tmp_path
 

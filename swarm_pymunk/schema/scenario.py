@@ -191,7 +191,7 @@ class Proximity(_PairLaw):
 
 
 class ObstacleRepulsion(Model):
-    """Sensed obstacles (issue 13): each obstacle or wall surface within range repels like eq. 4.
+    """Sensed obstacles: each obstacle or wall surface within range repels like eq. 4.
 
     g = gain · d^-k, d the distance from the robot's centre to the nearest point of the surface
     (as a range sensor at the centre measures it, and as eq. 4 measures r centre to centre).

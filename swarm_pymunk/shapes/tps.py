@@ -2,7 +2,7 @@
 
     s(q) = Σ_k w_k h(‖q − c_k‖) + a0 + a·q,   h(r) = r² log r,
 
-with the weights solved from [[H, P], [Pᵀ, 0]] [w; a] = [b; 0] (H_jk = h(‖c_j − c_k‖),
+with the weights solved from `[[H, P], [Pᵀ, 0]] [w; a] = [b; 0]` (H_jk = h(‖c_j − c_k‖),
 P_k = [1, c_k]), i.e. the interpolant through values b at centres c_k with the side
 conditions Σ w = 0, Σ w c = 0. This is the same function as scipy's
 `RBFInterpolator(kernel="thin_plate_spline", degree=1)`: same kernel sign and scale
