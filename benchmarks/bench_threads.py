@@ -26,6 +26,7 @@ import numpy as np
 from swarm_pymunk.engine.world import World
 from swarm_pymunk.input.scenario import load_scenario
 from swarm_pymunk.run.bench import ForceLog, bench_scenario
+from swarm_pymunk.run.physical import world_records
 from swarm_pymunk.run.sim import build_loop
 
 RESULTS = Path(__file__).resolve().parent / "results" / "threads.json"
@@ -35,7 +36,8 @@ def world_with(threads: int):
     """A world factory: `world.World` with Chipmunk's solver on `threads` threads."""
 
     def make(sc, s):
-        return World(sc, s.start, s.radii, s.masses, s.frictions, s.elasticities, threads=threads)
+        records = world_records(sc, s.start, s.radii, s.masses, s.frictions, s.elasticities)
+        return World(*records, threads=threads)
 
     return make
 

@@ -56,7 +56,7 @@ def parts(n: int, repeats: int) -> dict[str, float]:  # long: one timing per par
     sc = bench_scenario(n, steps=50)
     loop = build_loop(load_scenario(sc, {"duration": 0.5})).loop
     loop.run()  # a swarm in motion, kernels compiled, Verlet lists built
-    world, law, drive, shape = loop.world, loop.law, loop.drive, loop.shapes[0]
+    world, law, drive, shape = loop.world, loop.law, loop.actuation, loop.shapes[0]
     state = loop.read(loop.t)
     q, v, alive = state.q, state.v, state.alive
     qq, vv = np.empty_like(q), np.empty_like(v)

@@ -53,7 +53,7 @@ def test_far_robots_cover_nothing_and_coverage_matches_dense_sampling_on_a_star(
 
 
 def test_a_circle_target_is_measured_on_its_own_sampling() -> None:
-    from swarm_pymunk.run.sim import coverage_of
+    from swarm_pymunk.run.outcome import coverage_of
 
     t = np.linspace(0, 2 * np.pi, 12, endpoint=False)
     q = 5.0 * np.column_stack([np.cos(t), np.sin(t)])

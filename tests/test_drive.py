@@ -7,7 +7,7 @@ from scipy.integrate import solve_ivp
 from swarm_pymunk.robots import diffdrive as drive
 
 RNG = np.random.default_rng(13)
-PARAMS = drive.DriveParams(
+PARAMS = drive.DiffDriveParams(
     wheel_base=0.16, offset=0.08, max_wheel_force=42.0, max_wheel_speed=0.22, wheel_friction=0.8
 )
 

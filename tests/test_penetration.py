@@ -7,6 +7,7 @@ from swarm_pymunk import load_scenario
 from swarm_pymunk.engine.world import World
 from swarm_pymunk.laws.obstacles import Surfaces
 from swarm_pymunk.results.penetration import deepest_overlap, max_penetration
+from swarm_pymunk.run.physical import world_records
 
 NAN = float("nan")
 
@@ -71,7 +72,7 @@ def overlapping_world(collisions=True):
     n = len(xy)
     ones = np.ones(n)
     start = np.array(xy)
-    world = World(sc, start, 0.3 * ones, ones, 0.5 * ones, 0 * ones)
+    world = World(*world_records(sc, start, 0.3 * ones, ones, 0.5 * ones, 0 * ones))
     return world, start, Surfaces.from_scenario(sc.obstacles, sc.arena)
 
 
@@ -118,10 +119,12 @@ def test_robots_that_cannot_touch_anything_make_no_arbiters():
     xy = [[0.0, 0.0], [0.52, 0.0], [0.2, 0.5]]
     sc = scenario(xy, collisions=False)
     ones = np.ones(len(xy))
-    world = World(sc, np.array(xy), 0.3 * ones, ones, 0.5 * ones, 0 * ones)
+    world = World(*world_records(sc, np.array(xy), 0.3 * ones, ones, 0.5 * ones, 0 * ones))
     world.step()
     assert max_penetration(np.array(xy), world.radii) > 0.05  # the bodies do overlap
     assert contact_depth(world.space) == 0.0 and world.contact_depth() == 0.0
-    colliding = World(scenario(xy), np.array(xy), 0.3 * ones, ones, 0.5 * ones, 0 * ones)
+    colliding = World(
+        *world_records(scenario(xy), np.array(xy), 0.3 * ones, ones, 0.5 * ones, 0 * ones)
+    )
     colliding.step()
     assert colliding.contact_depth() > 0.05

@@ -19,9 +19,10 @@ import numpy as np
 import pytest
 
 from swarm_pymunk import load_scenario, simulate
-from swarm_pymunk.robots.actuation import make_drive
+from swarm_pymunk.robots.actuation import make_actuation
 from swarm_pymunk.robots.limits import self_estimate
-from swarm_pymunk.run.sim import control_law, prepare
+from swarm_pymunk.run.setup import prepare
+from swarm_pymunk.run.sim import control_law
 from swarm_pymunk.run.state import initial_state
 from swarm_pymunk.shapes import build_shape
 
@@ -68,8 +69,13 @@ class Stage:
     def __init__(self, scenario):
         setup = prepare(scenario, np.random.default_rng(scenario.seed))
         self.law = control_law(scenario, setup)
-        self.drive = make_drive(
-            scenario, setup.masses, setup.radii, setup.nominal_mass, setup.sensing_seed
+        self.drive = make_actuation(
+            scenario,
+            setup.masses,
+            setup.radii,
+            setup.nominal_mass,
+            setup.sensing_seed,
+            compiled=scenario.control.backend == "numba",
         )
         self.shape = setup.shapes[0]
         self.state = initial_state(setup.start, self.drive.width)

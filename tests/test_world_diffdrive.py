@@ -1,4 +1,5 @@
-"""Diff-drive robots in pymunk (world.py) against independent integrations and hand values."""
+"""Diff-drive robots in pymunk (the engine's world with the robots' wheel plant) against
+independent integrations and hand values."""
 
 import warnings
 
@@ -9,6 +10,9 @@ from scipy.integrate import solve_ivp
 from swarm_pymunk import ScenarioWarning, load_scenario
 from swarm_pymunk.engine.world import World
 from swarm_pymunk.robots import diffdrive as drive
+from swarm_pymunk.robots.plant import DiffDrivePlant
+from swarm_pymunk.robots.twins import make_diffdrive_maths
+from swarm_pymunk.run.physical import world_records
 
 IDEAL = {"wheel_friction": 10.0, "max_wheel_force": 1e4, "max_wheel_speed": 100.0}
 
@@ -31,7 +35,32 @@ def make_world(start, model, headings=None, dt=0.01, collisions=False, radius=0.
             }
         )
     ones = np.ones(n)
-    return World(sc, start, radius * ones, ones, 0.5 * ones, 0 * ones, headings=headings)
+    records = world_records(sc, start, radius * ones, ones, 0.5 * ones, 0 * ones, headings)
+    return Wheeled(World(*records), sc, records[0])
+
+
+class Wheeled:
+    """The engine's world with the diff-drive plant the run gives it (read the pose, push)."""
+
+    def __init__(self, world, sc, bodies):
+        self.world, self.model = world, sc.robots.model
+        if sc.robots.model.kind == "diffdrive":
+            self.params = drive.DiffDriveParams.from_spec(sc.robots.model)
+            self.inertias = bodies.inertias
+            damping = np.exp(-sc.physics.ground_drag * sc.physics.dt)
+            self.plant = DiffDrivePlant(
+                self.params, bodies.masses, bodies.inertias, sc.physics.dt,
+                sc.physics.gravity, damping, make_diffdrive_maths(compiled=True),
+            )  # fmt: skip
+        self.pose = Pose(world.n)
+
+    def apply_wheels(self, commands):
+        """The plant's wrench for wheel commands (N, 2) at the pose now, written."""
+        p = self.pose.read(self.world)
+        return self.plant.push(self.world, commands, p.v, p.theta, p.omega, self.world.alive)
+
+    def __getattr__(self, name):
+        return getattr(self.world, name)
 
 
 class Pose:
@@ -74,7 +103,7 @@ def run_offset_points(dt, sampled, T=4.0, L=0.08):
         pd = drive.control_point_velocity(pose.v, pose.theta, pose.omega, L)
         u = circle_law(p, pd)
         cmd = drive.wheel_commands(
-            u, pose.theta, pose.v, pose.omega, 1.0, world.inertias, world.drive,
+            u, pose.theta, pose.v, pose.omega, 1.0, world.inertias, world.params,
             period=dt if sampled else None,
         )  # fmt: skip
         assert not world.apply_wheels(cmd).skidding.any()
@@ -130,7 +159,7 @@ def test_asking_more_than_traction_skids_and_the_force_stays_capped():
             pose.read(world)
             u = np.array([[0.0, 5.0]])  # 5 m/s² sideways: beyond μ g = 2.9 m/s² at μ = 0.3
             cmd = drive.wheel_commands(
-                u, pose.theta, pose.v, pose.omega, 1.0, world.inertias, world.drive
+                u, pose.theta, pose.v, pose.omega, 1.0, world.inertias, world.params
             )
             w = world.apply_wheels(cmd)
             worst = max(worst, np.hypot(w.wheels[..., 0], w.wheels[..., 1]).max())
@@ -215,7 +244,7 @@ def test_diffdrive_runs_are_deterministic():
             pd = drive.control_point_velocity(pose.v, pose.theta, pose.omega, 0.08)
             u = -(p - p.mean(axis=0)) - pd  # everybody towards the middle: contacts
             cmd = drive.wheel_commands(
-                u, pose.theta, pose.v, pose.omega, 1.0, world.inertias, world.drive
+                u, pose.theta, pose.v, pose.omega, 1.0, world.inertias, world.params
             )
             world.apply_wheels(cmd)
             world.step()
@@ -228,8 +257,11 @@ def test_diffdrive_runs_are_deterministic():
         assert np.array_equal(getattr(a, name), getattr(b, name))
 
 
-def test_point_robots_refuse_wheel_commands():
+def test_point_robots_have_no_wheels_and_never_turn():
     world = make_world([[0.0, 0.0]], {"kind": "point"})
-    assert world.drive is None
-    with pytest.raises(RuntimeError, match="diffdrive"):
-        world.apply_wheels(np.zeros((1, 2)))
+    with pytest.raises(ValueError, match="diffdrive"):
+        drive.DiffDriveParams.from_spec(world.model)
+    world.write_wrench(np.zeros((1, 2)), np.array([5.0]))  # a torque turns no point robot
+    world.step()
+    body = world.bodies[0]  # Chipmunk's own body, not the pose read (which skips θ, ω)
+    assert body.angle == 0.0 and body.angular_velocity == 0.0 and body.moment == float("inf")

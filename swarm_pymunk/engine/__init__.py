@@ -1,6 +1,8 @@
-"""The pymunk adapter, the only part that imports pymunk.
+"""The physics engine: the pymunk adapter, the only part that imports pymunk.
 
-Bodies, obstacles, arena walls, batch reads of poses and writes of forces, stepping,
-contacts. May import `errors`, `schema` and `shapes`' geometry; nothing of the laws,
-robots or runs.
+`protocol.Engine` is what the run and the robots ask of it (read poses, write forces,
+torques and velocities, remove bodies, step, report contacts); `world.World` implements it
+with pymunk, built from the plain records of `bodies` (bodies, static shapes, physics
+settings), never from the scenario; `io_kernels` copies batch records. Imports pymunk,
+numpy, numba, `errors` and its own modules only: no robot model, law, run or schema.
 """

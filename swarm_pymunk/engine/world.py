@@ -6,10 +6,11 @@ in and forces go out through `pymunk.batch`, one call per tick, in a fixed body 
 positions (and headings) advance with the old velocity, then velocities take the force (and
 the floor drag, applied as `Space.damping` = exp(−γ), i.e. v ← v·exp(−γ dt) exactly).
 
-Robot models (`robots.model`): `point` robots take a force at the centre (`write_forces`);
-`diffdrive` robots take two wheel forces, turned into a force and a torque by the pure
-`robots.diffdrive` (motor curve, traction) every physics step (`apply_wheels`), headings and
-angular velocities read and torques written through `pymunk.batch` as well.
+The adapter knows no robot model: bodies that never turn (point robots, an infinite moment)
+take a force at the centre (`write_forces`); bodies that turn (diff-drive robots) take a
+force and a torque (`write_wrench`, computed by the robots' plant, `robots.plant`), their
+headings and angular velocities read through `pymunk.batch` as well. It is built from plain
+records (`engine.bodies`), never from the scenario, and implements `engine.protocol.Engine`.
 """
 
 from __future__ import annotations
@@ -20,18 +21,16 @@ import numpy as np
 import pymunk
 import pymunk.batch as batch
 
-from swarm_pymunk.engine.io_kernels import unpack_pose
-from swarm_pymunk.robots.diffdrive import DriveParams, Wrench
-from swarm_pymunk.robots.diffdrive_kernels import wheel_wrench
-from swarm_pymunk.schema.scenario import (
-    BoxObstacle,
-    CircleObstacle,
-    DiffDriveModel,
-    PolygonObstacle,
-    Scenario,
-    SegmentObstacle,
-    Walls,
+from swarm_pymunk.engine.bodies import (
+    Bodies,
+    Disc,
+    Physics,
+    Polygon,
+    Segment,
+    Static,
+    insertion_order,
 )
+from swarm_pymunk.engine.io_kernels import unpack_pose
 
 ROBOT, OBSTACLE = 1, 2
 _F = batch.BodyFields
@@ -70,74 +69,51 @@ def engine_versions() -> dict[str, str]:
 
 
 class World:
-    """A pymunk space holding N robots, obstacles and walls.
+    """A pymunk space holding N robots and the static shapes (obstacles, arena walls).
 
     Args:
-        scenario: the validated scenario (physics, robot model, obstacles, arena).
-        positions: (N, 2) start positions, m.
-        radii, masses, frictions, elasticities: (N,) per-robot values (m, kg, -, -).
-        headings: (N,) start headings, rad (default 0: facing +x); they matter to diffdrive
-            robots; point robots never turn (their drive holds the heading: infinite moment).
+        bodies: the robots' discs, in robot order (start poses, radii, masses, moments of
+            inertia or none, contact friction and elasticity).
+        statics: obstacles and walls, added in this order.
+        physics: the step and Chipmunk's settings.
         threads: Chipmunk's threaded solver (`Space(threaded=True)`, `threads`) for
             `benchmarks/bench_threads.py` only: with 2 threads the same run gives different
             trajectories from run to run (README, Performance), so no scenario key sets it.
     """
 
     def __init__(
-        self,
-        scenario: Scenario,
-        positions: np.ndarray,
-        radii: np.ndarray,
-        masses: np.ndarray,
-        frictions: np.ndarray,
-        elasticities: np.ndarray,
-        headings: np.ndarray | None = None,
-        *,
-        threads: int = 1,
+        self, bodies: Bodies, statics: list[Static], physics: Physics, *, threads: int = 1
     ):
-        phys = scenario.physics
-        self.dt = phys.dt
+        self.dt = physics.dt
         self.space = pymunk.Space(threaded=threads > 1)
         self.space.threads = threads
-        self.space.iterations = phys.iterations
+        self.space.iterations = physics.iterations
         self.space.gravity = (0.0, 0.0)
-        self.space.damping = math.exp(-phys.ground_drag)
-        self.space.collision_slop = phys.collision_slop
-        self.n = len(positions)
-        self._robots_collide = phys.collisions
-        robot_filter = (
-            pymunk.ShapeFilter(group=_ROBOT_GROUP) if not phys.collisions else pymunk.ShapeFilter()
-        )
-        angles = np.zeros(self.n) if headings is None else np.asarray(headings, dtype=float)
-        diffdrive = isinstance(scenario.robots.model, DiffDriveModel)
-        rows = (masses, radii, positions, angles, frictions, elasticities)
-        self.bodies, shapes = _robots(rows, robot_filter, diffdrive)
-        self._turns = diffdrive  # point robots never turn: θ stays `angles`, ω = 0
-        self._angles = angles.copy()
+        self.space.damping = math.exp(-physics.ground_drag)
+        self.space.collision_slop = physics.collision_slop
+        self.n = len(bodies.positions)
+        self._robots_collide = physics.collisions
+        robot_filter = pymunk.ShapeFilter(group=0 if physics.collisions else _ROBOT_GROUP)
+        self.bodies, shapes = _robots(bodies, robot_filter)
+        self._turns = bodies.turns  # bodies that never turn: θ stays the start heading, ω = 0
+        self._angles = np.array(bodies.headings, dtype=float)
+        self.radii = np.asarray(bodies.radii, dtype=float)
         self.space.add(*self.bodies)  # robot order: the batch records' order
         self.space.add(*[shapes[k] for k in insertion_order(self.n).tolist()])
         self.static_shapes: list[pymunk.Shape] = []
-        for ob in scenario.obstacles:
-            self._add_static(_obstacle_shapes(ob, self.space.static_body))
-        if scenario.arena is not None:
-            self._add_static(_wall_shapes(scenario.arena, self.space.static_body))
+        for static in statics:
+            shape = _static_shape(static, self.space.static_body)
+            shape.collision_type = OBSTACLE
+            self.space.add(shape)
+            self.static_shapes.append(shape)
         self.contacts = {"robot_robot": 0, "robot_obstacle": 0}
         self.space.on_collision(ROBOT, ROBOT, begin=self._count_rr)
         self.space.on_collision(ROBOT, OBSTACLE, begin=self._count_ro)
         self._ids = {body.id: i for i, body in enumerate(self.bodies)}
         self.alive = np.ones(self.n, dtype=bool)
-        self.masses = np.asarray(masses, dtype=float)
-        self.radii = np.asarray(radii, dtype=float)
-        self.inertias = 0.5 * self.masses * self.radii**2  # pymunk.moment_for_circle(m, 0, r)
-        self.gravity = phys.gravity
-        self.step_damping = math.exp(-phys.ground_drag * phys.dt)
-        model = scenario.robots.model
-        self.drive = DriveParams.from_spec(model) if isinstance(model, DiffDriveModel) else None
         self._io = batch.Buffer()
         self._contact_io = batch.Buffer()
-        n = self.n
-        self.theta, self.omega = np.zeros(n), np.zeros(n)
-        self._q, self._v = np.zeros((n, 2)), np.zeros((n, 2))
+        self._theta, self._omega = np.zeros(self.n), np.zeros(self.n)  # read_state's scratch
         self._reindex()
 
     def _reindex(self) -> None:
@@ -159,12 +135,6 @@ class World:
         self._wrench_rows, self._wrench_buf = _rows(len(raw), _WRENCH_STRIDE)
         self._identity = self._k == self.n and bool(np.all(self._order == np.arange(self.n)))
 
-    def _add_static(self, shapes: list[pymunk.Shape]) -> None:
-        for s in shapes:
-            s.collision_type = OBSTACLE
-            self.space.add(s)
-            self.static_shapes.append(s)
-
     def _count_rr(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         self.contacts["robot_robot"] += 1
 
@@ -173,7 +143,7 @@ class World:
 
     def read_state(self, q: np.ndarray, v: np.ndarray) -> None:
         """Fill q and v (N, 2) with positions (m) and velocities (m/s) of living robots."""
-        self.read_pose(q, v, self.theta, self.omega)
+        self.read_pose(q, v, self._theta, self._omega)
 
     def write_forces(self, force: np.ndarray) -> None:
         """Apply forces (N, 2), N, to living robots for the next step (Chipmunk resets them)."""
@@ -183,7 +153,7 @@ class World:
     def read_pose(self, q: np.ndarray, v: np.ndarray, theta: np.ndarray, omega: np.ndarray):
         """Fill q, v (N, 2) (m, m/s) and θ, ω (N,) (rad, rad/s) of living robots, one batch call.
 
-        θ is Chipmunk's unwrapped body angle (it keeps counting past ±π). Point robots never
+        θ is Chipmunk's unwrapped body angle (it keeps counting past ±π). Bodies that never
         turn (infinite moment): only positions and velocities are read, θ is their start
         heading and ω = 0, as Chipmunk holds them.
         """
@@ -203,42 +173,6 @@ class World:
         rows[:, _WRENCH_COLS[_F.FORCE]] = force if self._identity else force[self._order]
         rows[:, _WRENCH_COLS[_F.TORQUE]][:, 0] = torque if self._identity else torque[self._order]
         batch.set_space_bodies(self.space, _WRENCH, self._wrench_buf)
-
-    def apply_wheels(
-        self,
-        commands: np.ndarray,
-        pose: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None,
-    ) -> Wrench:
-        """Diff-drive robots: turn wheel commands [F_L, F_R] (N, 2), N, into the step's wrench.
-
-        Applies the motor curve and traction of `swarm_pymunk.robots.diffdrive.wheel_wrench` (its
-        compiled twin) with the true masses and inertias at the pose (v (N, 2), θ (N,),
-        ω (N,)) given, or read now (one batch call) when None, and writes force and torque
-        (one batch call). Call once before every physics step; removed robots get 0.
-        """
-        if self.drive is None:
-            raise RuntimeError("apply_wheels needs robots.model of kind diffdrive")
-        if pose is None:
-            self.read_pose(self._q, self._v, self.theta, self.omega)
-            pose = (self._v, self.theta, self.omega)
-        v, theta, omega = pose
-        w = wheel_wrench(
-            commands,
-            theta,
-            v,
-            omega,
-            self.masses,
-            self.inertias,
-            self.drive,
-            self.dt,
-            self.gravity,
-            self.step_damping,
-        )
-        if not self.alive.all():
-            w.force[~self.alive] = 0.0
-            w.torque[~self.alive] = 0.0
-        self.write_wrench(w.force, w.torque)
-        return w
 
     def contact_depth(self) -> float:
         """Deepest overlap among Chipmunk's contacts of the last step, m (`contact_depth`).
@@ -269,76 +203,35 @@ class World:
         self._reindex()
 
 
-SHUFFLED_ABOVE = 10_000
-"""Swarms larger than this insert their shapes in a shuffled order (`insertion_order`)."""
-
-
-def insertion_order(n: int) -> np.ndarray:
-    """The order (n,) in which the robots' shapes enter Chipmunk's bounding-box tree.
-
-    Chipmunk builds the tree by incremental insertion; shapes inserted in spatial order (a
-    start on a star or a ring, in robot order) make it degenerate: 100,000 robots take 19 s
-    to insert and the steps after slow down, shuffled 1 s. The tree's shape sets the order
-    of Chipmunk's contacts (hence the solver's rounding), so up to `SHUFFLED_ABOVE` robots
-    keep robot order (every scenario file and golden), and larger swarms use one fixed
-    pseudo-random permutation (deterministic, seed-independent). Bodies are always added
-    in robot order, so batch records stay in robot order.
-    """
-    if n <= SHUFFLED_ABOVE:
-        return np.arange(n)
-    return np.random.default_rng(0x5EED).permutation(n)
-
-
 def _robots(
-    rows: tuple[np.ndarray, ...], group: pymunk.ShapeFilter, turns: bool
+    bodies: Bodies, group: pymunk.ShapeFilter
 ) -> tuple[list[pymunk.Body], list[pymunk.Circle]]:
-    """Bodies and shapes of the robots, in robot order (setup only).
-
-    `rows`: (N,) masses (kg), radii (m), (N, 2) positions (m), (N,) headings (rad),
-    frictions and elasticities.
-    """
-    bodies, shapes = [], []
-    masses, radii, positions, angles, frictions, elasticities = rows
-    for m, r, xy, angle, mu, e in zip(
-        masses.tolist(),
-        radii.tolist(),
-        positions.tolist(),
-        angles.tolist(),
-        frictions.tolist(),
-        elasticities.tolist(),
+    """The robots' pymunk bodies and shapes, in robot order (setup only)."""
+    n = len(bodies.positions)
+    moments = [math.inf] * n if bodies.inertias is None else bodies.inertias.tolist()
+    out_bodies, shapes = [], []
+    for m, moment, r, xy, angle, mu, e in zip(
+        bodies.masses.tolist(),
+        moments,
+        bodies.radii.tolist(),
+        np.asarray(bodies.positions).tolist(),
+        np.asarray(bodies.headings, dtype=float).tolist(),
+        bodies.frictions.tolist(),
+        bodies.elasticities.tolist(),
         strict=True,
     ):
-        body, shape = _robot(m, r, xy, angle, group, turns)
+        body = pymunk.Body(float(m), float(moment))
+        body.position = (float(xy[0]), float(xy[1]))
+        if angle:
+            body.angle = float(angle)
+        shape = pymunk.Circle(body, float(r))
+        shape.collision_type = ROBOT
+        shape.filter = group
         shape.friction = mu
         shape.elasticity = e
-        bodies.append(body)
+        out_bodies.append(body)
         shapes.append(shape)
-    return bodies, shapes
-
-
-def _robot(
-    mass: float,
-    radius: float,
-    xy: list[float],
-    angle: float,
-    group: pymunk.ShapeFilter,
-    turns: bool,
-) -> tuple[pymunk.Body, pymunk.Circle]:
-    """One robot: a dynamic disc body and its circle shape.
-
-    `turns`: inertia m r²/2 (diff-drive robots, turned by their wheels); else an infinite
-    moment: a point robot's drive holds its heading, so contact friction slides it rather
-    than rolling it along a wall or a neighbour like a free puck.
-    """
-    m, r = float(mass), float(radius)
-    body = pymunk.Body(m, pymunk.moment_for_circle(m, 0.0, r) if turns else math.inf)
-    body.position = (float(xy[0]), float(xy[1]))
-    if angle:
-        body.angle = float(angle)
-    shape = pymunk.Circle(body, r)
-    shape.collision_type = ROBOT
-    shape.filter = group
-    return body, shape
+    return out_bodies, shapes
 
 
 def _rows(n_records: int, stride: int) -> tuple[np.ndarray, batch.Buffer]:
@@ -367,63 +260,32 @@ def contact_depth(space: pymunk.Space, io: batch.Buffer | None = None) -> float:
     return float(max(0.0, -deepest.min()))
 
 
-def _obstacle_shapes(ob: object, body: pymunk.Body) -> list[pymunk.Shape]:
-    match ob:
-        case BoxObstacle():
-            w, h = ob.size
-            c, s = math.cos(ob.angle), math.sin(ob.angle)
-            corners = [(-w / 2, -h / 2), (w / 2, -h / 2), (w / 2, h / 2), (-w / 2, h / 2)]
-            pts = [(ob.center[0] + c * x - s * y, ob.center[1] + s * x + c * y) for x, y in corners]
-            shape: pymunk.Shape = pymunk.Poly(body, pts)
-        case CircleObstacle():
-            shape = pymunk.Circle(body, ob.radius, offset=ob.center)
-        case SegmentObstacle():
-            shape = pymunk.Segment(body, ob.a, ob.b, ob.radius)
-        case PolygonObstacle():
-            shape = pymunk.Poly(body, [tuple(p) for p in ob.points])
-        case _:  # pragma: no cover - the schema admits only the above
-            raise ValueError(f"unknown obstacle {ob!r}")
-    shape.friction = ob.friction
-    shape.elasticity = ob.elasticity
-    return [shape]
+def _static_shape(static: Static, body: pymunk.Body) -> pymunk.Shape:
+    """The pymunk shape of one static record, on the space's static body."""
+    match static:
+        case Disc():
+            shape: pymunk.Shape = pymunk.Circle(body, static.radius, offset=static.center)
+        case Segment():
+            shape = pymunk.Segment(body, static.a, static.b, static.radius)
+        case Polygon():
+            shape = pymunk.Poly(body, list(static.points))
+        case _:  # pragma: no cover - the records admit only the above
+            raise ValueError(f"unknown static shape {static!r}")
+    shape.friction = static.friction
+    shape.elasticity = static.elasticity
+    return shape
 
 
-def _wall_shapes(walls: Walls, body: pymunk.Body) -> list[pymunk.Shape]:
-    x0, y0, x1, y1 = walls.box
-    t = walls.thickness / 2
-    corners = [(x0 - t, y0 - t), (x1 + t, y0 - t), (x1 + t, y1 + t), (x0 - t, y1 + t)]
-    shapes = []
-    for a, b in zip(corners, corners[1:] + corners[:1], strict=True):
-        seg = pymunk.Segment(body, a, b, t)
-        seg.friction = walls.friction
-        seg.elasticity = walls.elasticity
-        shapes.append(seg)
-    return shapes
-
-
-def overlapping_obstacles(
-    scenario: Scenario, positions: np.ndarray, radii: np.ndarray
+def overlapping_statics(
+    statics: list[Static], positions: np.ndarray, radii: np.ndarray
 ) -> list[int]:
-    """Robots (indices) whose bodies at `positions` overlap an obstacle or a wall."""
+    """Robots (indices) whose discs (centres (N, 2), m; radii (N,), m) overlap a static shape."""
     space = pymunk.Space()
-    for ob in scenario.obstacles:
-        for s in _obstacle_shapes(ob, space.static_body):
-            space.add(s)
-    if scenario.arena is not None:
-        for s in _wall_shapes(scenario.arena, space.static_body):
-            space.add(s)
+    for static in statics:
+        space.add(_static_shape(static, space.static_body))
     bad = []
     for i, (p, r) in enumerate(zip(positions.tolist(), radii.tolist(), strict=True)):  # setup only
         hit = space.point_query_nearest(tuple(p), float(r), pymunk.ShapeFilter())
         if hit is not None and hit.distance < float(r) - 1e-9:
             bad.append(i)
-    if scenario.arena is not None:
-        x0, y0, x1, y1 = scenario.arena.box
-        outside = (
-            (positions[:, 0] < x0)
-            | (positions[:, 0] > x1)
-            | (positions[:, 1] < y0)
-            | (positions[:, 1] > y1)
-        )
-        bad = sorted(set(bad) | set(np.flatnonzero(outside).tolist()))
     return bad

@@ -1,26 +1,28 @@
-"""The drive stage: from the controller's u to what pushes the bodies, per robot model.
+"""The actuation stage: from the controller's u to what pushes the bodies, per robot model.
 
     controlled(state) -> (q, v)       what eq. 3 acts on (bodies, or diff-drive offset points)
     hold(u, state) -> held            at a control tick; held until the next (zero-order hold)
     apply(engine, state, held) -> F   before every physics step: writes the step's push
 
-One drive is chosen per run (`make_drive`); all its per-step work is vectorised over robots.
+One actuation is chosen per run (`make_actuation`), with the numpy reference or the compiled
+twin of its per-step maths (`twins`); all its per-step work is vectorised over robots.
 
-* `PointDrive` (`robots.model: {kind: point}`): F = (1 + e_i) m_nominal u + noise, clipped to
-  `control.max_force` and to the traction μ m g (`wheel_friction`, true mass) and held; then,
-  every physics step, the drive's top speed (`max_speed`, `limits.speed_governor` and its
-  compiled twin: the force is cut so that the speed after the step is at most the top speed,
-  and a robot pushed faster by a contact is braked with at most the same force cap) and
-  Coulomb floor friction. With neither top speed nor traction (the paper's ideal double
-  integrator) F is the held force.
-* `DiffDrive` (`{kind: diffdrive}`): eq. 3 acts on the offset points p = q + L h(θ). The tick
-  holds u (clipped so that m_nominal ‖u‖ ≤ `control.max_force`) and the tick's per-wheel force
-  noise; every physics step the sampled feedback linearisation (`drive.linearise` with
-  T = dt, exact for Chipmunk's step order) turns the held u into wheel forces from the
-  current heading and velocities, the gain error scales them, and the world's plant (motor
-  curve, friction circle) pushes the bodies. Traction depends on the current velocity, so
-  the wheels cannot be held: the linearisation is the robot's inner loop, run at the
-  physics rate; the shape controller is the outer loop, run every `control.period`.
+* `PointActuation` (`robots.model: {kind: point}`): F = (1 + e_i) m_nominal u + noise,
+  clipped to `control.max_force` and to the traction μ m g (`wheel_friction`, true mass) and
+  held; then, every physics step, the drive's top speed (`max_speed`, the speed governor of
+  `twins`: the force is cut so that the speed after the step is at most the top speed, and a
+  robot pushed faster by a contact is braked with at most the same force cap) and Coulomb
+  floor friction. With neither top speed nor traction (the paper's ideal double integrator)
+  F is the held force.
+* `DiffDriveActuation` (`{kind: diffdrive}`): eq. 3 acts on the offset points p = q + L h(θ).
+  The tick holds u (clipped so that m_nominal ‖u‖ ≤ `control.max_force`) and the tick's
+  per-wheel force noise; every physics step the sampled feedback linearisation
+  (`diffdrive.linearise` with T = dt, exact for Chipmunk's step order) turns the held u into
+  wheel forces from the current heading and velocities, the gain error scales them, and the
+  plant (`plant.DiffDrivePlant`: motor curve, friction circle) pushes the bodies. Traction
+  depends on the current velocity, so the wheels cannot be held: the linearisation is the
+  robot's inner loop, run at the physics rate; the shape controller is the outer loop, run
+  every `control.period`.
 
 Gain errors e_i (`control.gain_error`) and the actuator noise (`control.actuator_noise_std`)
 come from `limits`, keyed by (seed, tick, robot): local and seeded.
@@ -34,26 +36,23 @@ from typing import Protocol
 
 import numpy as np
 
-from swarm_pymunk.robots import diffdrive_kernels as drive_kernels
+from swarm_pymunk.engine.protocol import Engine
 from swarm_pymunk.robots import limits
-from swarm_pymunk.robots.diffdrive import DriveParams, Wrench
+from swarm_pymunk.robots.diffdrive import DiffDriveParams, disc_inertia
+from swarm_pymunk.robots.plant import DiffDrivePlant
+from swarm_pymunk.robots.twins import (
+    DiffDriveMaths,
+    SpeedGovernor,
+    make_diffdrive_maths,
+    make_speed_governor,
+)
 from swarm_pymunk.run.state import TickState
 from swarm_pymunk.schema.scenario import Scenario
 
 
-class Engine(Protocol):
-    """What the drive stage needs of the world (`world.World`)."""
-
-    def write_forces(self, force: np.ndarray) -> None:
-        """Apply forces (N, 2), N, for the next step."""
-
-    def apply_wheels(self, commands: np.ndarray, pose: object = None) -> Wrench:
-        """Diff-drive wheel forces [F_L, F_R] (N, 2) through the plant, for the next step."""
-
-
 @dataclass(frozen=True, slots=True)
 class Actuator:
-    """What every drive shares at a control tick: nominal mass, force limit, gain, noise.
+    """What every actuation shares at a control tick: nominal mass, force limit, gain, noise.
 
     Attributes:
         nominal_mass: m_nominal, kg (F = m_nominal u).
@@ -76,8 +75,8 @@ class Actuator:
         return limits.actuator_noise(self.seed, tick, n, self.noise_std)
 
 
-class Drive(Protocol):
-    """A robot model's drive stage (see the module docstring)."""
+class Actuation(Protocol):
+    """A robot model's actuation stage (see the module docstring)."""
 
     width: int
     every_step: bool
@@ -124,7 +123,7 @@ def clip_norm(f: np.ndarray, cap: np.ndarray | float) -> np.ndarray:
     return f
 
 
-class PointDrive:
+class PointActuation:
     """Force-driven discs: the paper's double integrator, with an optional real drive.
 
     Args:
@@ -137,6 +136,8 @@ class PointDrive:
         step_damping: the floor-drag factor of one step, exp(−γ dt).
         ground_friction: Coulomb floor friction μ (`physics.ground_friction`), added to the
             force before every step.
+        governor: the top speed's law, compiled or the numpy reference
+            (`twins.make_speed_governor`; default the compiled twin).
     """
 
     width = 2
@@ -151,6 +152,8 @@ class PointDrive:
         gravity: float = 9.81,
         step_damping: float = 1.0,
         ground_friction: float = 0.0,
+        *,
+        governor: SpeedGovernor | None = None,
     ):
         self.actuator = actuator
         self.masses = np.asarray(masses, dtype=float)
@@ -159,6 +162,7 @@ class PointDrive:
         self.step_damping = float(step_damping)
         self.ground_friction = float(ground_friction)
         self.gravity = float(gravity)
+        self.governor = make_speed_governor(True) if governor is None else governor
         caps = []
         if actuator.max_force is not None:
             caps.append(np.full(len(self.masses), float(actuator.max_force)))
@@ -183,10 +187,10 @@ class PointDrive:
         return f
 
     def apply(self, engine: Engine, state: TickState, held: np.ndarray) -> np.ndarray:
-        """The held force through the top speed, plus floor friction, written to the world."""
+        """The held force through the top speed, plus floor friction, written to the engine."""
         force = held
         if self.max_speed is not None:
-            force = drive_kernels.speed_governor(
+            force = self.governor(
                 held, state.v, self.masses, self.dt, self.max_speed, self.cap, self.step_damping
             )
         if self.ground_friction > 0:
@@ -197,7 +201,7 @@ class PointDrive:
         return force
 
 
-class DiffDrive:
+class DiffDriveActuation:
     """Diff-drive robots: eq. 3 on offset points, linearised onto two wheels every step.
 
     Args:
@@ -206,6 +210,9 @@ class DiffDrive:
         radii: (N,) body radii, m (the controller's inertia m_nominal r² / 2).
         dt: physics step, s.
         step_damping: the floor-drag factor of one step, exp(−γ dt).
+        plant: the wheels on the floor (true masses and inertias), `plant.DiffDrivePlant`.
+        maths: the controller's linearisation, compiled or the numpy reference
+            (`twins.make_diffdrive_maths`; default the compiled twin).
     """
 
     width = 4  # [u_x, u_y, noise_L, noise_R]
@@ -214,20 +221,25 @@ class DiffDrive:
     def __init__(
         self,
         actuator: Actuator,
-        params: DriveParams,
+        params: DiffDriveParams,
         radii: np.ndarray,
         dt: float,
         step_damping: float = 1.0,
+        *,
+        plant: DiffDrivePlant,
+        maths: DiffDriveMaths | None = None,
     ):
         self.actuator = actuator
         self.params = params
-        self.inertia = 0.5 * actuator.nominal_mass * np.asarray(radii, dtype=float) ** 2
+        self.inertia = disc_inertia(actuator.nominal_mass, np.asarray(radii, dtype=float))
         self.dt = float(dt)
         self.step_damping = float(step_damping)
+        self.plant = plant
+        self.maths = make_diffdrive_maths(True) if maths is None else maths
 
     def controlled(self, state: TickState) -> tuple[np.ndarray, np.ndarray]:
         """The offset points p = q + L h(θ) and their velocities ṗ = v + L ω n(θ)."""
-        return drive_kernels.control_points(
+        return self.maths.control_points(
             state.q, state.v, state.theta, state.omega, self.params.offset
         )
 
@@ -244,9 +256,9 @@ class DiffDrive:
         return held
 
     def apply(self, engine: Engine, state: TickState, held: np.ndarray) -> np.ndarray:
-        """Wheel forces for the held u at the current pose, through the world's plant."""
+        """Wheel forces for the held u at the current pose, through the plant to the engine."""
         act = self.actuator
-        wheels = drive_kernels.wheel_commands(
+        wheels = self.maths.wheel_commands(
             held[:, :2],
             state.theta,
             state.v,
@@ -259,20 +271,23 @@ class DiffDrive:
         )
         wheels *= act.gain[:, None]
         wheels += held[:, 2:]
-        return engine.apply_wheels(wheels, (state.v, state.theta, state.omega)).force
+        return self.plant.push(engine, wheels, state.v, state.theta, state.omega, state.alive).force
 
 
-def make_drive(
+def make_actuation(
     scenario: Scenario,
     masses: np.ndarray,
     radii: np.ndarray,
     nominal_mass: float,
     seed: int,
-) -> PointDrive | DiffDrive:
-    """The drive stage of `robots.model` for robots of true masses and radii (N,).
+    *,
+    compiled: bool,
+) -> PointActuation | DiffDriveActuation:
+    """The actuation stage of `robots.model` for robots of true masses and radii (N,).
 
     `seed` keys the gain errors and the actuator noise (the run's sensing seed: other
-    streams of the same counter-based hash).
+    streams of the same counter-based hash). `compiled`: the compiled twins of the per-step
+    maths, else the numpy reference (`control.backend`, chosen once per run).
     """
     control, physics = scenario.control, scenario.physics
     n = len(masses)
@@ -286,9 +301,16 @@ def make_drive(
     damping = math.exp(-physics.ground_drag * physics.dt)
     model = scenario.robots.model
     if model.kind == "diffdrive":
-        return DiffDrive(actuator, DriveParams.from_spec(model), radii, physics.dt, damping)
+        params, maths = DiffDriveParams.from_spec(model), make_diffdrive_maths(compiled)
+        inertias = disc_inertia(np.asarray(masses, dtype=float), np.asarray(radii, dtype=float))
+        plant = DiffDrivePlant(
+            params, masses, inertias, physics.dt, physics.gravity, damping, maths
+        )
+        return DiffDriveActuation(
+            actuator, params, radii, physics.dt, damping, plant=plant, maths=maths
+        )
     max_speed, wheel_friction = scenario.point_drive
-    return PointDrive(
+    return PointActuation(
         actuator,
         masses,
         physics.dt,
@@ -297,4 +319,5 @@ def make_drive(
         gravity=physics.gravity,
         step_damping=damping,
         ground_friction=physics.ground_friction,
+        governor=make_speed_governor(compiled),
     )

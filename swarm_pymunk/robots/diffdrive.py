@@ -38,11 +38,12 @@ start. Held for a time T, the forces that land ṗ exactly on ṗ + u T are foun
 factor (`linearise(..., period=T)`). With T = dt the offset point then follows eq. (1) as
 closely as a point robot does (tested against scipy).
 
-**The plant** (`wheel_wrench`, every physics step, true m and I): each wheel's motor follows a
-DC torque–speed line, F ∈ F_max·[−1 − v_w/v_max, 1 − v_w/v_max] ∩ [−F_max, F_max] at wheel
-speed v_w (the force falls to zero at `max_wheel_speed`), taken implicitly so that a step
-never overshoots the top speed (`motor_bounds`). The floor holds each wheel sideways with the
-lateral force that makes v·n vanish after the step (Chipmunk moves θ by ω dt before the
+**The plant** (`wheel_wrench`, applied by `robots.plant` every physics step, true m and I):
+each wheel's motor follows a DC torque–speed line,
+F ∈ F_max·[−1 − v_w/v_max, 1 − v_w/v_max] ∩ [−F_max, F_max] at wheel speed v_w (the force
+falls to zero at `max_wheel_speed`), taken implicitly so that a step never overshoots the
+top speed (`motor_bounds`). The floor holds each wheel sideways with the lateral force
+that makes v·n vanish after the step (Chipmunk moves θ by ω dt before the
 velocity update, so the constraint is exact for the step:
 F_n = (m/dt) [(d v_h + dt F_h / m) tan(ω dt) − d v_n], d the floor-drag factor of the step),
 shared equally by the two wheels (a lateral force at a wheel on the axle has no moment about q).
@@ -61,7 +62,7 @@ import numpy as np
 
 
 @dataclass(frozen=True, slots=True)
-class DriveParams:
+class DiffDriveParams:
     """One diff-drive model (all robots share it).
 
     Attributes:
@@ -79,8 +80,15 @@ class DriveParams:
     wheel_friction: float
 
     @classmethod
-    def from_spec(cls, spec: object) -> DriveParams:
-        """Build from a validated `robots.model` block of kind diffdrive."""
+    def from_spec(cls, spec: object) -> DiffDriveParams:
+        """Build from a validated `robots.model` block of kind diffdrive.
+
+        Raises:
+            ValueError: for a model of another kind (point robots have no wheels).
+        """
+        if getattr(spec, "kind", None) != "diffdrive":
+            kind = getattr(spec, "kind", spec)
+            raise ValueError(f"wheels need robots.model of kind diffdrive, not {kind!r}")
         return cls(
             float(spec.wheel_base),
             float(spec.offset),
@@ -120,12 +128,24 @@ def control_point(q: np.ndarray, theta: np.ndarray, offset: float) -> np.ndarray
     return q + offset * h
 
 
+def disc_inertia(mass: np.ndarray | float, radius: np.ndarray | float) -> np.ndarray | float:
+    """Moment of inertia of a uniform disc about its centre, m r² / 2, kg·m² (shapes broadcast)."""
+    return 0.5 * mass * radius**2
+
+
 def control_point_velocity(
     v: np.ndarray, theta: np.ndarray, omega: np.ndarray, offset: float
 ) -> np.ndarray:
     """Its velocity ṗ = v + L ω n(θ), (N, 2), m/s, of centre velocities v (N, 2), ω (N,) rad/s."""
     _, n = frame(theta)
     return v + (offset * omega)[:, None] * n
+
+
+def control_points(
+    q: np.ndarray, v: np.ndarray, theta: np.ndarray, omega: np.ndarray, offset: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Both at once: p = q + L h(θ) (N, 2), m, and ṗ = v + L ω n(θ) (N, 2), m/s."""
+    return control_point(q, theta, offset), control_point_velocity(v, theta, omega, offset)
 
 
 def linearise(
@@ -188,7 +208,7 @@ def wheel_commands(
     omega: np.ndarray,
     mass: np.ndarray | float,
     inertia: np.ndarray | float,
-    params: DriveParams,
+    params: DiffDriveParams,
     period: float | None = None,
     damping: float = 1.0,
 ) -> np.ndarray:
@@ -299,7 +319,7 @@ def wheel_wrench(
     omega: np.ndarray,
     mass: np.ndarray,
     inertia: np.ndarray,
-    params: DriveParams,
+    params: DiffDriveParams,
     dt: float,
     gravity: float,
     damping: float = 1.0,

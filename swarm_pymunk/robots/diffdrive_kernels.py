@@ -1,9 +1,9 @@
 """Compiled (numba) twins of `robots.diffdrive` and of the point robots' speed governor.
 
-The numpy functions in `drive` and `limits` are the reference and carry the derivation;
+The numpy functions in `diffdrive` and `limits` are the reference and carry the derivation;
 these compute the same values (tested to 1e-12) for the per-step plant, the wheel commands
 and the top speed of point robots, one loop over robots instead of some forty (N,)
-temporaries a call.
+temporaries a call. Which of the two a run uses is chosen once, by `robots.twins`.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numba import njit
 
-from swarm_pymunk.robots.diffdrive import DriveParams, Wrench
+from swarm_pymunk.robots.diffdrive import DiffDriveParams, Wrench
 
 
 def _vector(a: np.ndarray) -> np.ndarray:
@@ -110,12 +110,12 @@ def wheel_wrench(
     omega: np.ndarray,
     mass: np.ndarray,
     inertia: np.ndarray,
-    params: DriveParams,
+    params: DiffDriveParams,
     dt: float,
     gravity: float,
     damping: float = 1.0,
 ) -> Wrench:
-    """Compiled `drive.wheel_wrench` (same arguments, same `Wrench`)."""
+    """Compiled `diffdrive.wheel_wrench` (same arguments, same `Wrench`)."""
     n = len(theta)
     out = np.zeros((n, 4, 2))  # rows: left wheel, right wheel, force, [torque, -]
     record = (
@@ -168,11 +168,11 @@ def wheel_commands(
     omega: np.ndarray,
     mass: np.ndarray | float,
     inertia: np.ndarray | float,
-    params: DriveParams,
+    params: DiffDriveParams,
     period: float | None = None,
     damping: float = 1.0,
 ) -> np.ndarray:
-    """Compiled `drive.wheel_commands` (same arguments): [F_L, F_R] (N, 2), N."""
+    """Compiled `diffdrive.wheel_commands` (same arguments): [F_L, F_R] (N, 2), N."""
     n = len(theta)
     out = np.empty((n, 2))
     _commands(
@@ -202,7 +202,7 @@ def _points(q, v, theta, omega, L, p, pd):
 def control_points(
     q: np.ndarray, v: np.ndarray, theta: np.ndarray, omega: np.ndarray, offset: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Compiled `drive.control_point` and `drive.control_point_velocity` in one pass.
+    """Compiled `diffdrive.control_points` (`control_point` and `control_point_velocity`), one pass.
 
     Returns p = q + L h(θ) (N, 2), m, and ṗ = v + L ω n(θ) (N, 2), m/s.
     """

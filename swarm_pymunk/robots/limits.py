@@ -89,7 +89,7 @@ def speed_governor(
     mass: np.ndarray | float,
     dt: float,
     max_speed: float,
-    max_force: float | None = None,
+    max_force: np.ndarray | float | None = None,
     damping: float = 1.0,
 ) -> np.ndarray:
     """A point robot's drive limit: never push faster than `max_speed`, brake with ≤ max_force.
@@ -105,7 +105,7 @@ def speed_governor(
         mass: kg, scalar or (N,) (the true mass: the drive's own speed loop).
         dt: physics step, s.
         max_speed: m/s.
-        max_force: N, or None for unlimited.
+        max_force: N, scalar or (N,), or None for unlimited.
         damping: the floor-drag factor of the step, exp(−γ dt).
 
     Returns:

@@ -33,7 +33,8 @@ import numpy as np
 
 from swarm_pymunk.input.scenario import load_scenario
 from swarm_pymunk.laws.control import ControlOutput
-from swarm_pymunk.run.sim import Setup, build_loop, make_world, simulate
+from swarm_pymunk.run.setup import Setup
+from swarm_pymunk.run.sim import build_loop, make_world, simulate
 from swarm_pymunk.schema.scenario import Scenario
 
 MODELS = {
@@ -137,12 +138,11 @@ class ForceLog:
         self.forces.append(force.copy())
         self.world.write_forces(force)
 
-    def apply_wheels(self, commands: np.ndarray, pose: Any = None) -> Any:
-        """Apply, then keep a copy of the wrench written."""
-        wrench = self.world.apply_wheels(commands, pose)
-        self.forces.append(wrench.force.copy())
-        self.torques.append(wrench.torque.copy())
-        return wrench
+    def write_wrench(self, force: np.ndarray, torque: np.ndarray) -> None:
+        """Keep a copy of the plant's wrench, then write."""
+        self.forces.append(force.copy())
+        self.torques.append(torque.copy())
+        self.world.write_wrench(force, torque)
 
     def __getattr__(self, name: str) -> Any:
         return getattr(self.world, name)
@@ -202,7 +202,8 @@ def time_bare(scenario: Scenario, log: ForceLog) -> float:
 def stage_breakdown(scenario: Scenario) -> dict[str, float]:
     """Milliseconds per step by stage of (b), calling the loop's parts one by one."""
     loop = build_loop(scenario).loop
-    world, law, drive, shape, clock = loop.world, loop.law, loop.drive, loop.shapes[0], loop.clock
+    world, law, shape, clock = loop.world, loop.law, loop.shapes[0], loop.clock
+    actuation = loop.actuation
     stages = dict.fromkeys(
         ("io", "sense+pairs", "shape", "actuate", "step", "contacts", "record"), 0.0
     )
@@ -212,14 +213,14 @@ def stage_breakdown(scenario: Scenario) -> dict[str, float]:
         t0 = pc()
         state = loop.read(clock.time(k))
         t1 = pc()
-        q, v = drive.controlled(state)
+        q, v = actuation.controlled(state)
         s, grad_s, u = law.shape_and_damping(q, v, shape)
         t2 = pc()
         pairs = law.pairs.pair_terms(q, state.alive, k, record)
         t3 = pc()
         u += pairs.acceleration
-        state = state.evolve(held=drive.hold(u, state), tick=k + 1)
-        loop.force = drive.apply(world, state, state.held)
+        state = state.evolve(held=actuation.hold(u, state), tick=k + 1)
+        loop.force = actuation.apply(world, state, state.held)
         t4 = pc()
         world.step()
         t5 = pc()

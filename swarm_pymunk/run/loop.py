@@ -1,14 +1,14 @@
 """The tick loop: sense → control → actuate → physics substeps → record.
 
-The controller runs every `control.period` (a multiple of `physics.dt`) and the drive stage
-holds its command in between (zero-order hold); before every physics step the drive turns
+The controller runs every `control.period` (a multiple of `physics.dt`) and the actuation
+stage holds its command in between (zero-order hold); before every physics step it turns
 the held command into the step's forces (Chipmunk resets them after each step), with what
 depends on the current velocity (a top speed, traction, diff-drive wheels) evaluated then.
 After every step the deepest contact overlap is read from Chipmunk (`max_penetration`).
 Frames are saved every `record.every`, plus the final state. One
 `np.random.default_rng(seed)` feeds every draw, in a fixed order.
 
-`Loop` wires the parts (world, control law, drive, timeline, recorder, clock) and owns
+`Loop` wires the parts (engine, control law, actuation, timeline, recorder, clock) and owns
 nothing else but the current `TickState`, the last step's force and the run's tally.
 """
 
@@ -19,10 +19,11 @@ from typing import Protocol
 
 import numpy as np
 
+from swarm_pymunk.engine.protocol import Engine
 from swarm_pymunk.laws.control import ControlLaw, ControlOutput, proximity_energy
 from swarm_pymunk.laws.pair_kernels import min_pair_distance, state_within
 from swarm_pymunk.results.metrics import Tally, energy, frame_series
-from swarm_pymunk.robots.actuation import Drive
+from swarm_pymunk.robots.actuation import Actuation
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.recorder import Frame, FrameSink
 from swarm_pymunk.run.state import TickState
@@ -32,30 +33,6 @@ from swarm_pymunk.shapes.base import Shape, boundary_distance
 
 class BlowUp(RuntimeError):
     """The state went non-finite or faster than physics.max_speed."""
-
-
-class Engine(Protocol):
-    """What the loop needs of the physics world (`world.World`; see there for units).
-
-    The drive stage (`actuation.Drive`) writes the forces (and torques) of each step.
-    """
-
-    contacts: dict[str, int]
-
-    def read_pose(self, q: np.ndarray, v: np.ndarray, theta: np.ndarray, omega: np.ndarray) -> None:
-        """Fill q, v (N, 2) and θ, ω (N,) of the living robots (one batch call)."""
-
-    def write_velocities(self, v: np.ndarray) -> None:
-        """Set velocities (N, 2)."""
-
-    def contact_depth(self) -> float:
-        """Deepest overlap among the contacts of the last step, m."""
-
-    def step(self) -> None:
-        """Advance one physics step."""
-
-    def remove(self, robots: np.ndarray) -> None:
-        """Take robots out of the world."""
 
 
 class Progress(Protocol):
@@ -79,7 +56,7 @@ class Loop:
         clock: when control, recording and actions are due.
         world: the physics engine.
         law: eq. 3 (shape, damping, the pair-force implementation, sensed obstacles).
-        drive: the robot model's drive stage (u → forces on the bodies).
+        actuation: the robot model's actuation stage (u → forces on the bodies).
         shapes: the targets in schedule order.
         timeline: events, shape switches and exploration kicks.
         recorder: where frames go.
@@ -92,7 +69,7 @@ class Loop:
         clock: Clock,
         world: Engine,
         law: ControlLaw,
-        drive: Drive,
+        actuation: Actuation,
         shapes: list[Shape],
         timeline: Timeline,
         recorder: FrameSink,
@@ -102,7 +79,7 @@ class Loop:
         self.clock = clock
         self.world = world
         self.law = law
-        self.drive = drive
+        self.actuation = actuation
         self.shapes = shapes
         self.timeline = timeline
         self.recorder = recorder
@@ -123,8 +100,8 @@ class Loop:
 
     def run(self, stop: StopFlag | None = None, progress: Progress | None = None) -> None:
         """Every physics step of the run, then the final frame."""
-        clock, world, timeline, drive = self.clock, self.world, self.timeline, self.drive
-        every_step = drive.every_step
+        clock, world, timeline, actuation = self.clock, self.world, self.timeline, self.actuation
+        every_step = actuation.every_step
         for step in range(clock.n_steps):
             if stop is not None and stop.requested:
                 raise KeyboardInterrupt
@@ -139,7 +116,7 @@ class Loop:
             if control:
                 self.state = state = self._advance(state, want_energy=record)
                 command = self.command
-            self.force = drive.apply(world, state, state.held)
+            self.force = actuation.apply(world, state, state.held)
             if record:
                 self.recorder.append(self.frame(state, command))
             world.step()
@@ -177,7 +154,7 @@ class Loop:
         """
         check_state(state, self.blow_up_speed)
         state = self.timeline.switch_on_time(state)
-        q, v = self.drive.controlled(state)
+        q, v = self.actuation.controlled(state)
         command = self.law.command(
             q, v, state.alive, state.tick, self.shapes[state.target], state.target, want_energy
         )
@@ -191,7 +168,7 @@ class Loop:
         state = self._sync(state, self.timeline.after_control(state, command))
         tally.exploration_kicks = self.timeline.kicks
         self.command = command
-        return state.evolve(held=self.drive.hold(command.u, state), tick=state.tick + 1)
+        return state.evolve(held=self.actuation.hold(command.u, state), tick=state.tick + 1)
 
     # long: one frame's bookkeeping (which tick values are current, bodies vs controlled points)
     def frame(self, state: TickState, command: ControlOutput | None) -> Frame:
@@ -201,7 +178,7 @@ class Loop:
         diff-drive offset points); distances to ∂S, separations and overlaps of the bodies.
         """
         alive, law = state.alive, self.law
-        qc, vc = self.drive.controlled(state)
+        qc, vc = self.actuation.controlled(state)
         shape = self.shapes[state.target]
         if command is None:  # between ticks: sense again
             pairs = law.pairs.pair_terms(qc, alive, state.tick, want_energy=True)

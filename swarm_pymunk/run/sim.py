@@ -2,164 +2,48 @@
 
     simulate(scenario) -> Result
 
-`prepare` draws everything random before the first step (per-robot parameters, start) and
-checks feasibility; `build_loop` wires the parts of `loop.Loop` (world, control law with its
-pair-force implementation, timeline, recorder, clock); `simulate` runs them and turns the
-outcome into a Result: completed; interrupted (Ctrl-C or SIGTERM; frames kept); or failed (a
-blow-up or any other error inside the run; frames kept, the reason in `Result.reason` and
-the traceback in the `failure` entry of `Result.events`).
+`setup.prepare` draws everything random before the first step (per-robot parameters, start)
+and checks feasibility; `build_loop` wires the parts of `loop.Loop` (the engine, built from
+`physical.world_records`; the control law with its pair-force implementation; the actuation
+stage; timeline, recorder, clock), choosing numpy references or compiled twins once from
+`control.backend`; `simulate` runs them and `outcome` turns the ending into a Result:
+completed; interrupted (Ctrl-C or SIGTERM; frames kept); or failed (a blow-up or any other
+error inside the run; frames kept, the reason in `Result.reason` and the traceback in the
+`failure` entry of `Result.events`).
 """
 
 from __future__ import annotations
 
 import os
-import platform
-import subprocess
 import time
 import traceback
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.errors import ScenarioError
+from swarm_pymunk.engine.protocol import Engine
 from swarm_pymunk.laws.control import ControlLaw, Localisation, ObstacleSensing, PairLaws
-from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
 from swarm_pymunk.laws.obstacles import ObstacleLaw, Surfaces
 from swarm_pymunk.laws.pairs import make_pair_forces
 from swarm_pymunk.laws.sensing import Sensor
-from swarm_pymunk.results.metrics import coverage, edge_lengths, final_metrics
 from swarm_pymunk.results.result import Result
-from swarm_pymunk.robots.actuation import make_drive
+from swarm_pymunk.robots.actuation import make_actuation
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.interrupts import GracefulStop
 from swarm_pymunk.run.loop import BlowUp, Loop
-from swarm_pymunk.run.recorder import (
-    FrameSink,
-    MemoryRecorder,
-    Recording,
-    StreamRecorder,
-    build_result,
-    scenario_tracks,
-)
-from swarm_pymunk.run.starts import draw_per_robot, overlapping_pairs, start_positions
+from swarm_pymunk.run.outcome import not_started_result, run_result
+from swarm_pymunk.run.physical import world_records
+from swarm_pymunk.run.recorder import FrameSink, MemoryRecorder, StreamRecorder, scenario_tracks
+from swarm_pymunk.run.setup import Run, Setup, prepare
 from swarm_pymunk.run.state import initial_state
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.schema.scenario import Scenario
-from swarm_pymunk.shapes.base import Shape, boundary_distance
-from swarm_pymunk.shapes.build import ShapeCache, scenario_shapes
+from swarm_pymunk.shapes.base import boundary_distance
+from swarm_pymunk.shapes.build import ShapeCache
 
-
-@dataclass(frozen=True, slots=True)
-class Setup:
-    """Everything drawn or derived before the first step (pure of pymunk).
-
-    Attributes:
-        radii, masses, frictions, elasticities: (N,) per-robot values (m, kg, -, -).
-        nominal_mass: what the controller assumes, kg.
-        start: (N, 2) start positions, m.
-        edges: (E, 2) int64 G_d.
-        shapes: the targets, `scenario_shapes` order.
-        sensing_seed: seed of the sensing noise and dropout hash.
-    """
-
-    radii: np.ndarray
-    masses: np.ndarray
-    frictions: np.ndarray
-    elasticities: np.ndarray
-    nominal_mass: float
-    start: np.ndarray
-    edges: np.ndarray
-    shapes: list[Shape]
-    sensing_seed: int
-
-
-def prepare(
-    scenario: Scenario, rng: np.random.Generator, shape_cache: ShapeCache | None = None
-) -> Setup:
-    """Draw per-robot parameters and start positions; build targets and G_d; check feasibility.
-
-    Raises:
-        ScenarioError: for an infeasible start (overlaps, obstacles, G_d edges not below ε).
-    """
-    rb = scenario.robots
-    n = rb.count
-    radii = draw_per_robot(rb.radius, n, rng)
-    masses = draw_per_robot(rb.mass, n, rng)
-    frictions = draw_per_robot(rb.friction, n, rng)
-    elasticities = draw_per_robot(rb.elasticity, n, rng)
-    nominal = float(rb.nominal_mass) if rb.nominal_mass is not None else float(masses.mean())
-    try:
-        start = start_positions(rb, radii, rng)
-    except ValueError as exc:
-        raise ScenarioError("robots.start", str(exc)) from None
-    _check_start(scenario, start, radii)
-    edges = _proximity_graph(scenario, start)
-    shapes = scenario_shapes(scenario, shape_cache)
-    sensing_seed = int(rng.integers(0, 2**63 - 1))
-    return Setup(
-        radii, masses, frictions, elasticities, nominal, start, edges, shapes, sensing_seed
-    )
-
-
-def _check_start(scenario: Scenario, start: np.ndarray, radii: np.ndarray) -> None:
-    """Raise ScenarioError when robots overlap each other, an obstacle or the walls."""
-    bad = overlapping_pairs(start, radii)
-    if len(bad):
-        i, j = (int(x) for x in bad[0])
-        d = float(np.hypot(*(start[i] - start[j])))
-        more = f" (and {len(bad) - 1} more pairs)" if len(bad) > 1 else ""
-        raise ScenarioError(
-            "robots.start",
-            f"robots {i} and {j} overlap: centres {d:.4g} m apart, radii sum "
-            f"{radii[i] + radii[j]:.4g} m{more}",
-        )
-    from swarm_pymunk.engine.world import overlapping_obstacles
-
-    hit = overlapping_obstacles(scenario, start, radii)
-    if hit:
-        raise ScenarioError(
-            "robots.start", f"robots {hit[:10]} overlap an obstacle or lie outside the arena walls"
-        )
-
-
-def _proximity_graph(scenario: Scenario, start: np.ndarray) -> np.ndarray:
-    """G_d (E, 2) of the proximity interaction (empty without one), checked against ε."""
-    prox = scenario.control.proximity
-    if prox is None:
-        return np.zeros((0, 2), dtype=np.int64)
-    k = scenario.control.interactions.index(prox)
-    path = f"control.interactions.{k}.graph"
-    try:
-        edges = build_graph(prox.graph, start, prox.range)
-    except ValueError as exc:
-        raise ScenarioError(path, str(exc)) from None
-    long = infeasible_edges(edges, start, prox.range)
-    if len(long):
-        lengths = np.hypot(*(start[long[:, 0]] - start[long[:, 1]]).T)
-        pairs = zip(long[:5].tolist(), lengths[:5].tolist(), strict=True)
-        shown = ", ".join(f"[{a}, {b}] ({r:.3g} m)" for (a, b), r in pairs)
-        raise ScenarioError(
-            path,
-            f"G_d must be a subgraph of the initial proximity graph: {len(long)} edge(s) "
-            f"start at or beyond ε = {prox.range}: {shown}",
-        )
-    return edges
-
-
-@dataclass(slots=True)
-class Run:
-    """A built run: its setup and its wired loop, not yet stepped."""
-
-    scenario: Scenario
-    setup: Setup
-    loop: Loop
-    setup_time: float | None = None  # s from the start of `simulate` to the first step
-
-
-WorldFactory = Callable[[Scenario, Setup], Any]
+WorldFactory = Callable[[Scenario, Setup], Engine]
 """(scenario, setup) -> the physics world (`world.World` by default)."""
 
 
@@ -181,12 +65,12 @@ def build_loop(
     return wire(scenario, setup, rng, world)
 
 
-def make_world(scenario: Scenario, setup: Setup) -> Any:
-    """The pymunk world of a prepared run."""
+def make_world(scenario: Scenario, setup: Setup) -> Engine:
+    """The pymunk world of a prepared run (built from `physical.world_records`)."""
     from swarm_pymunk.engine.world import World
 
     s = setup
-    return World(scenario, s.start, s.radii, s.masses, s.frictions, s.elasticities)
+    return World(*world_records(scenario, s.start, s.radii, s.masses, s.frictions, s.elasticities))
 
 
 def wire(
@@ -215,13 +99,20 @@ def wire(
         recorder = MemoryRecorder(
             clock.n_frames, n, velocities=scenario.record.velocities, forces=scenario.record.forces
         )
-    drive = make_drive(scenario, setup.masses, setup.radii, setup.nominal_mass, setup.sensing_seed)
+    actuation = make_actuation(
+        scenario,
+        setup.masses,
+        setup.radii,
+        setup.nominal_mass,
+        setup.sensing_seed,
+        compiled=scenario.control.backend == "numba",
+    )
     loop = Loop(
-        initial_state(setup.start, drive.width),
+        initial_state(setup.start, actuation.width),
         clock,
         (world or make_world)(scenario, setup),
         control_law(scenario, setup),
-        drive,
+        actuation,
         setup.shapes,
         timeline,
         recorder,
@@ -278,7 +169,7 @@ def simulate(
             run = wire(scenario, setup, rng, recorder=recorder)
         except Exception as exc:  # e.g. the engine refuses a value: a failed run with no frame
             reason = f"{type(exc).__name__}: {exc}"
-            return _not_started(scenario, setup, reason, time.perf_counter() - wall0)
+            return not_started_result(scenario, setup, reason, time.perf_counter() - wall0)
         run.setup_time = time.perf_counter() - wall0
         return run_to_result(run, progress=progress, wall0=wall0)
     finally:
@@ -318,7 +209,7 @@ def run_to_result(run: Run, *, progress: bool = False, wall0: float | None = Non
     """
     wall0 = time.perf_counter() if wall0 is None else wall0
     status, reason = _step_to_the_end(run, progress)
-    return _result(run, status, reason, time.perf_counter() - wall0)
+    return run_result(run, status, reason, time.perf_counter() - wall0)
 
 
 def _step_to_the_end(run: Run, progress: bool) -> tuple[str, str]:
@@ -351,161 +242,9 @@ def _step_to_the_end(run: Run, progress: bool) -> tuple[str, str]:
     return "completed", ""
 
 
-def _not_started(scenario: Scenario, setup: Setup, reason: str, wall: float) -> Result:
-    """A failed Result for a run whose parts could not be built (no frame)."""
-    empty = MemoryRecorder(0, scenario.robots.count, velocities=True, forces=True).finish()
-    return build_result(
-        scenario,
-        empty,
-        edges=setup.edges,
-        radii=setup.radii,
-        masses=setup.masses,
-        metrics={"wall_time": wall},
-        status="failed",
-        reason=reason,
-        events=[
-            {"t": 0.0, "kind": "failure", "reason": reason, "traceback": traceback.format_exc()}
-        ],
-        manifest=_manifest(scenario, wall),
-    )
-
-
-def _result(run: Run, status: str, reason: str, wall: float) -> Result:
-    """The Result of a run that ended with `status`."""
-    recorder = run.loop.recorder
-    recording = recorder.finish()
-    store = recorder.writer.root if isinstance(recorder, StreamRecorder) else None
-    metrics = _metrics(run, recording)
-    metrics["wall_time"] = float(wall)
-    setup = run.setup
-    warning = contact_warning(recording.times, recording.series, setup.radii)
-    if warning is not None:
-        run.loop.timeline.log.append(warning)
-    return build_result(
-        run.scenario,
-        recording,
-        edges=setup.edges,
-        radii=setup.radii,
-        masses=setup.masses,
-        metrics=metrics,
-        status=status,
-        reason=reason,
-        events=run.loop.timeline.log,
-        manifest=_manifest(run.scenario, wall, run.setup_time),
-        store=store,
-    )
-
-
-PENETRATION_LIMIT = 0.02
-"""Contact holds while no overlap exceeds this fraction of the smallest robot diameter."""
-
-
-def contact_warning(
-    times: np.ndarray, series: dict[str, np.ndarray], radii: np.ndarray
-) -> dict[str, Any] | None:
-    """A 'warning' event when `max_penetration` exceeded 2 % of the smallest diameter, or None.
-
-    Args:
-        times: (T,) frame times, s.
-        series: the per-frame series (`max_penetration`, m, each (T,)).
-        radii: (N,) body radii, m.
-    """
-    depth = series.get("max_penetration")
-    if depth is None or len(depth) == 0 or len(radii) == 0:
-        return None
-    limit = PENETRATION_LIMIT * 2.0 * float(np.min(radii))
-    over = np.flatnonzero(depth > limit)
-    if len(over) == 0:
-        return None
-    worst = int(np.nanargmax(depth))
-    return {
-        "t": float(times[over[0]]),
-        "kind": "warning",
-        "reason": (
-            f"contact did not hold: bodies overlapped by up to {1e3 * depth[worst]:.1f} mm "
-            f"(at t = {times[worst]:.2f} s; first above {1e3 * limit:.1f} mm, 2 % of the "
-            f"smallest diameter, at t = {times[over[0]]:.2f} s): limit the drive "
-            "(robots.model.max_speed, control.max_force) or shorten physics.dt"
-        ),
-        "max_penetration": float(depth[worst]),
-        "limit": limit,
-    }
-
-
-def _metrics(run: Run, recording: Recording) -> dict[str, Any]:
-    """Final metrics from the recording (none without a frame)."""
-    if len(recording.times) == 0:
-        return {}
-    scenario, setup, loop = run.scenario, run.setup, run.loop
-    alive = recording.alive[-1]
-    final = recording.positions[-1]
-    target = int(recording.series["shape_index"][-1])
-    prox = scenario.control.proximity
-    metrics = final_metrics(
-        times=recording.times,
-        series=recording.series,
-        final_positions=final[alive],
-        final_distance=boundary_distance(setup.shapes[target], final[alive]),
-        edge_lengths=edge_lengths(final, setup.edges, alive) if len(setup.edges) else None,
-        epsilon=prox.range if prox is not None else None,
-        tolerance=scenario.metrics.tolerance,
-        speed_tolerance=scenario.metrics.speed_tolerance,
-        tally=loop.tally,
-        contacts=loop.world.contacts,
-    )
-    metrics["coverage"] = coverage_of(setup.shapes[target], final[alive])
-    return metrics
-
-
-def coverage_of(shape: Shape, q: np.ndarray) -> float:
-    """`metrics.coverage` of positions q (N, 2) on the sampled ∂S of `shape`."""
-    from swarm_pymunk.shapes.distance import BoundaryCurves
-
-    curves = shape.boundary_curves() or BoundaryCurves.of(shape)
-    return coverage(q, curves.a, curves.b)
-
-
 def _progress_bar(scenario: Scenario, progress: bool) -> Any:
     if not progress:
         return None
     from swarm_pymunk.run.progress import ProgressBar
 
     return ProgressBar(scenario.name, scenario.n_steps, scenario.physics.dt)
-
-
-def _manifest(scenario: Scenario, wall: float, setup: float | None = None) -> dict[str, Any]:
-    """The run's provenance; `setup`: seconds of draws, checks and wiring before the first step."""
-    import datetime
-
-    from swarm_pymunk import __version__
-    from swarm_pymunk.engine.world import engine_versions
-
-    return {
-        "package": "swarm_pymunk",
-        "version": __version__,
-        **engine_versions(),
-        "numpy": np.__version__,
-        "python": platform.python_version(),
-        "seed": scenario.seed,
-        "name": scenario.name,
-        "wall_time": wall,
-        **({"setup_time": setup} if setup is not None else {}),
-        "created": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
-        "git": _git_describe(),
-    }
-
-
-def _git_describe() -> str | None:
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(
-            ["git", "describe", "--always", "--dirty", "--tags"],
-            cwd=here,
-            capture_output=True,
-            text=True,
-            timeout=5,
-            check=False,
-        )
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return out.stdout.strip() or None if out.returncode == 0 else None

@@ -15,8 +15,8 @@ class TickState:
         q: (N, 2) float64 body centres, m, y up (removed robots keep their last values).
         v: (N, 2) float64 velocities of the centres, m/s.
         alive: (N,) bool, robot still in the world.
-        held: (N, k) float64, what the drive stage holds from the last control tick to the
-            next (zero-order hold; its layout is the drive's, see `actuation`: point robots
+        held: (N, k) float64, what the actuation stage holds from one control tick to the
+            next (zero-order hold; its layout is the stage's, see `actuation`: point robots
             hold a force, N; diff-drive robots the commanded acceleration of their offset
             point, m/s², and the tick's per-wheel force noise, N).
         theta: (N,) float64 body headings, rad (Chipmunk's unwrapped angle).
