@@ -7,8 +7,10 @@ from swarm_pymunk import load_scenario
 from swarm_pymunk.robots import diffdrive_kernels, limits
 from swarm_pymunk.robots.diffdrive import DiffDriveParams
 from swarm_pymunk.robots.twins import (
-    CompiledDiffDrive,
-    NumpyDiffDrive,
+    CompiledDiffDriveMaths,
+    CompiledSpeedGovernor,
+    NumpyDiffDriveMaths,
+    NumpySpeedGovernor,
     make_diffdrive_maths,
     make_speed_governor,
 )
@@ -25,7 +27,7 @@ def pose(n):
 
 def test_the_factory_gives_the_reference_or_the_twin_and_they_agree():
     ref, fast = make_diffdrive_maths(compiled=False), make_diffdrive_maths(compiled=True)
-    assert isinstance(ref, NumpyDiffDrive) and isinstance(fast, CompiledDiffDrive)
+    assert isinstance(ref, NumpyDiffDriveMaths) and isinstance(fast, CompiledDiffDriveMaths)
     n = 300
     q, v, theta, omega = pose(n)
     for a, b in zip(ref.control_points(q, v, theta, omega, 0.08),
@@ -49,7 +51,8 @@ def test_the_factory_gives_the_reference_or_the_twin_and_they_agree():
 
 def test_the_speed_governors_agree_with_a_per_robot_cap():
     ref, fast = make_speed_governor(compiled=False), make_speed_governor(compiled=True)
-    assert ref is limits.speed_governor and fast is diffdrive_kernels.speed_governor
+    assert isinstance(ref, NumpySpeedGovernor) and isinstance(fast, CompiledSpeedGovernor)
+    ref, fast = ref.govern, fast.govern
     n = 200
     force = RNG.normal(scale=20.0, size=(n, 2))
     v = RNG.normal(scale=0.6, size=(n, 2))
@@ -75,12 +78,12 @@ def test_control_backend_chooses_every_twin_once_and_both_runs_agree(model):
     loops = {b: build_loop(diffdrive_run(b, model)).loop for b in ("numpy", "numba")}
     stage = {b: loop.actuation for b, loop in loops.items()}
     if model["kind"] == "diffdrive":
-        assert isinstance(stage["numpy"].maths, NumpyDiffDrive)
+        assert isinstance(stage["numpy"].maths, NumpyDiffDriveMaths)
         assert stage["numpy"].plant.maths is stage["numpy"].maths
-        assert isinstance(stage["numba"].plant.maths, CompiledDiffDrive)
+        assert isinstance(stage["numba"].plant.maths, CompiledDiffDriveMaths)
     else:
-        assert stage["numpy"].governor is limits.speed_governor
-        assert stage["numba"].governor is diffdrive_kernels.speed_governor
+        assert stage["numpy"].governor.govern is limits.speed_governor
+        assert stage["numba"].governor.govern is diffdrive_kernels.speed_governor
     for loop in loops.values():
         loop.run()
     a, b = loops["numpy"].state, loops["numba"].state

@@ -190,7 +190,7 @@ class PointActuation:
         """The held force through the top speed, plus floor friction, written to the engine."""
         force = held
         if self.max_speed is not None:
-            force = self.governor(
+            force = self.governor.govern(
                 held, state.v, self.masses, self.dt, self.max_speed, self.cap, self.step_damping
             )
         if self.ground_friction > 0:

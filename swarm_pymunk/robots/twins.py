@@ -3,10 +3,12 @@
     make_diffdrive_maths(compiled) -> DiffDriveMaths    wheel commands, plant, offset points
     make_speed_governor(compiled) -> SpeedGovernor      point robots' top speed
 
-The numpy forms (`diffdrive`, `limits`) carry the derivation and are the reference; the
-compiled forms (`diffdrive_kernels`) compute the same values (tested to 1e-12). A run chooses
-once, from `control.backend` (`numba`: compiled, `numpy`: the reference), in
-`make_actuation`; nothing in the tick asks again. The gain errors and the actuator noise are
+The pattern of `laws`: one Protocol per part, two classes that satisfy it (`Numpy<Part>`,
+the reference, whose functions in `diffdrive` and `limits` carry the derivation;
+`Compiled<Part>`, the numba twins of `diffdrive_kernels`, equal to 1e-12), and a factory
+`make_<part>(compiled)`. A run chooses once: `run/sim.py` reads `control.backend`
+(`compiled = backend == "numba"`) and passes it to `make_actuation`, which builds each
+part; nothing in the tick asks which form it has. The gain errors and the actuator noise are
 drawn per control tick, not per step, and have the numpy form only.
 """
 
@@ -61,7 +63,7 @@ class DiffDriveMaths(Protocol):
         ...
 
 
-class NumpyDiffDrive:
+class NumpyDiffDriveMaths:
     """The reference (`robots.diffdrive`)."""
 
     control_points = staticmethod(diffdrive.control_points)
@@ -69,7 +71,7 @@ class NumpyDiffDrive:
     wheel_wrench = staticmethod(diffdrive.wheel_wrench)
 
 
-class CompiledDiffDrive:
+class CompiledDiffDriveMaths:
     """The compiled twin (`robots.diffdrive_kernels`)."""
 
     control_points = staticmethod(diffdrive_kernels.control_points)
@@ -79,13 +81,13 @@ class CompiledDiffDrive:
 
 def make_diffdrive_maths(compiled: bool) -> DiffDriveMaths:
     """The compiled twin, or the numpy reference."""
-    return CompiledDiffDrive() if compiled else NumpyDiffDrive()
+    return CompiledDiffDriveMaths() if compiled else NumpyDiffDriveMaths()
 
 
 class SpeedGovernor(Protocol):
     """A point robot's top speed (`limits.speed_governor`: arguments, units, the law)."""
 
-    def __call__(
+    def govern(
         self,
         force: np.ndarray,
         v: np.ndarray,
@@ -99,6 +101,18 @@ class SpeedGovernor(Protocol):
         ...
 
 
+class NumpySpeedGovernor:
+    """The reference (`limits.speed_governor`)."""
+
+    govern = staticmethod(limits.speed_governor)
+
+
+class CompiledSpeedGovernor:
+    """The compiled twin (`diffdrive_kernels.speed_governor`)."""
+
+    govern = staticmethod(diffdrive_kernels.speed_governor)
+
+
 def make_speed_governor(compiled: bool) -> SpeedGovernor:
-    """The compiled twin (`diffdrive_kernels.speed_governor`) or the reference (`limits`)."""
-    return diffdrive_kernels.speed_governor if compiled else limits.speed_governor
+    """The compiled twin, or the numpy reference."""
+    return CompiledSpeedGovernor() if compiled else NumpySpeedGovernor()

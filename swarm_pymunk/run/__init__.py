@@ -1,5 +1,8 @@
-"""A run: start, tick loop, clock, timed actions, recorder, interrupts, progress, bench.
+"""A run: setup, tick loop, clock, timed actions, recorder, interrupts, progress, bench.
 
-The start is drawn from the seed; the loop steps an immutable state. Wires `laws`, `robots`
-and `engine` together and hands frames to `results`; never renders.
+`setup` draws the start and per-robot values from the seed; `physical` turns the scenario's
+bodies, obstacles, walls and physics block into the engine's records; `sim` wires `laws`,
+`robots` and `engine` together (choosing numpy references or compiled twins once, from
+`control.backend`); `loop` steps an immutable state; `outcome` turns the ending into a
+Result. Hands frames to `results`; never renders.
 """

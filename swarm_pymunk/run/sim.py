@@ -99,13 +99,14 @@ def wire(
         recorder = MemoryRecorder(
             clock.n_frames, n, velocities=scenario.record.velocities, forces=scenario.record.forces
         )
+    compiled = scenario.control.backend == "numba"  # numpy references or compiled twins
     actuation = make_actuation(
         scenario,
         setup.masses,
         setup.radii,
         setup.nominal_mass,
         setup.sensing_seed,
-        compiled=scenario.control.backend == "numba",
+        compiled=compiled,
     )
     loop = Loop(
         initial_state(setup.start, actuation.width),
