@@ -1,6 +1,7 @@
 """Diff-drive robots in pymunk (the engine's world with the robots' wheel plant) against
 independent integrations and hand values."""
 
+import math
 import warnings
 
 import numpy as np
@@ -47,7 +48,7 @@ class Wheeled:
         if sc.robots.model.kind == "diffdrive":
             self.params = drive.DiffDriveParams.from_spec(sc.robots.model)
             self.inertias = bodies.inertias
-            damping = np.exp(-sc.physics.ground_drag * sc.physics.dt)
+            damping = math.exp(-sc.physics.ground_drag * sc.physics.dt)  # as the run's
             self.plant = DiffDrivePlant(
                 self.params, bodies.masses, bodies.inertias, sc.physics.dt,
                 sc.physics.gravity, damping, make_diffdrive_maths(compiled=True),
