@@ -9,9 +9,10 @@ import pymunk
 import pytest
 
 from swarm_pymunk import ScenarioWarning, load_scenario
-from swarm_pymunk.engine.world import _obstacle_shapes, _wall_shapes
+from swarm_pymunk.engine.world import static_shape
 from swarm_pymunk.laws import obstacle_kernels as nb
 from swarm_pymunk.laws import obstacles as ob
+from swarm_pymunk.run.physical import obstacle_static, wall_statics
 
 OBSTACLES = [
     {"kind": "circle", "center": [3.0, 2.0], "radius": 1.5},
@@ -81,9 +82,9 @@ def test_distances_and_normals_agree_with_pymunk_point_queries():
     space = pymunk.Space()
     by_kind = {"circle": [], "segment": [], "poly": []}
     for spec in sc.obstacles:
-        shape = _obstacle_shapes(spec, space.static_body)[0]
+        shape = static_shape(obstacle_static(spec), space.static_body)
         by_kind["poly" if spec.kind in ("box", "polygon") else spec.kind].append(shape)
-    walls = _wall_shapes(sc.arena, space.static_body)  # order: y0, x1, y1, x0 faces
+    walls = [static_shape(s, space.static_body) for s in wall_statics(sc.arena)]  # y0, x1, y1, x0
     shapes = by_kind["circle"] + by_kind["segment"] + by_kind["poly"]
     shapes += [walls[3], walls[1], walls[0], walls[2]]
     space.add(*shapes)  # Chipmunk caches the shapes' world geometry when they are added

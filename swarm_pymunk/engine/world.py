@@ -102,7 +102,7 @@ class World:
         self.space.add(*[shapes[k] for k in insertion_order(self.n).tolist()])
         self.static_shapes: list[pymunk.Shape] = []
         for static in statics:
-            shape = _static_shape(static, self.space.static_body)
+            shape = static_shape(static, self.space.static_body)
             shape.collision_type = OBSTACLE
             self.space.add(shape)
             self.static_shapes.append(shape)
@@ -260,7 +260,7 @@ def contact_depth(space: pymunk.Space, io: batch.Buffer | None = None) -> float:
     return float(max(0.0, -deepest.min()))
 
 
-def _static_shape(static: Static, body: pymunk.Body) -> pymunk.Shape:
+def static_shape(static: Static, body: pymunk.Body) -> pymunk.Shape:
     """The pymunk shape of one static record, on the space's static body."""
     match static:
         case Disc():
@@ -282,7 +282,7 @@ def overlapping_statics(
     """Robots (indices) whose discs (centres (N, 2), m; radii (N,), m) overlap a static shape."""
     space = pymunk.Space()
     for static in statics:
-        space.add(_static_shape(static, space.static_body))
+        space.add(static_shape(static, space.static_body))
     bad = []
     for i, (p, r) in enumerate(zip(positions.tolist(), radii.tolist(), strict=True)):  # setup only
         hit = space.point_query_nearest(tuple(p), float(r), pymunk.ShapeFilter())

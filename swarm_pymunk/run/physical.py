@@ -66,13 +66,14 @@ def world_records(
 
 def statics_of(scenario: Scenario) -> list[Static]:
     """The scenario's obstacles, in file order, then its arena walls (if any)."""
-    statics = [_obstacle(ob) for ob in scenario.obstacles]
+    statics = [obstacle_static(ob) for ob in scenario.obstacles]
     if scenario.arena is not None:
-        statics += _walls(scenario.arena)
+        statics += wall_statics(scenario.arena)
     return statics
 
 
-def _obstacle(ob: object) -> Static:
+def obstacle_static(ob: object) -> Static:
+    """The static record of one validated obstacle (a box becomes its rotated polygon)."""
     match ob:
         case BoxObstacle():
             w, h = ob.size
@@ -90,7 +91,7 @@ def _obstacle(ob: object) -> Static:
             raise ValueError(f"unknown obstacle {ob!r}")
 
 
-def _walls(walls: Walls) -> list[Static]:
+def wall_statics(walls: Walls) -> list[Static]:
     """Four thick segments whose inner edges are the arena's box."""
     x0, y0, x1, y1 = walls.box
     t = walls.thickness / 2
