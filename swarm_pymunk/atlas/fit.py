@@ -17,7 +17,9 @@ Separation: when every success lies on one side of a point and every failure on 
 (ties allowed at that point), the likelihood grows without bound as the slope does, so no
 MLE exists. Then the honest answer is the bracket between the last passing and the first
 failing level: `separated` is True, the interval is that bracket and the estimate its
-midpoint on the axis.
+midpoint on the axis; with a tie (one level has both outcomes, every level below one kind
+and every level above the other) the bracket is that level's two neighbours and the
+estimate the tied level.
 """
 
 from __future__ import annotations
@@ -152,21 +154,30 @@ def fit_logistic(  # long: the fit, then the two ends of the interval
     sep = separation(u, yy)
     if sep is not None:
         a, c = sorted(sep[:2])
+        tied = u[(u > a) & (u < c)]  # quasi-separation: the step is at the tied level
+        mid = float(tied[0]) if len(tied) else 0.5 * (a + c)
         return Fit(
-            _unaxis(0.5 * (a + c), log), _unaxis(a, log), _unaxis(c, log),
+            _unaxis(mid, log), _unaxis(a, log), _unaxis(c, log),
             sep[2] * math.inf, True, (False, False), len(u), log,
         )  # fmt: skip
     span = max(u_hi - u_lo, float(np.ptp(u)), 1e-12)
-    scale = 1.0 / span  # fit in units of the range: b' = b span
-    start = np.array([0.5 * (u.min() + u.max()), 0.0])
-    res = minimize(
-        lambda p: -loglik(u, yy, p[0], p[1] * scale), start, method="Nelder-Mead",
-        options={"xatol": 1e-10 * span, "fatol": 1e-12, "maxiter": 4000},
-    )  # fmt: skip
-    res = minimize(
-        lambda p: -loglik(u, yy, p[0], p[1] * scale), res.x, method="BFGS", options={"gtol": 1e-9}
-    )
-    u50, b = float(res.x[0]), float(res.x[1] * scale)
+    scale = 1.0 / span
+    centre = 0.5 * (u.min() + u.max())
+    t = (u - centre) * scale  # fitted as z = a + b' t (well conditioned), then u50 = −a / b'
+
+    def nll(p: np.ndarray) -> float:
+        z = p[0] + p[1] * t
+        return float(np.sum(yy * np.logaddexp(0.0, -z) + (1 - yy) * np.logaddexp(0.0, z)))
+
+    def grad(p: np.ndarray) -> np.ndarray:
+        r = _sigmoid(p[0] + p[1] * t) - yy
+        return np.array([r.sum(), (r * t).sum()])
+
+    res = minimize(nll, np.zeros(2), jac=grad, method="BFGS", options={"gtol": 1e-10})
+    a, b1 = float(res.x[0]), float(res.x[1])
+    if b1 == 0.0:  # no trend at all: no crossing
+        return None
+    u50, b = centre - a / b1 * span, b1 * scale
     l_max = -float(res.fun)
     b_max = max(200.0 * abs(b), 1e3 * scale)
 
