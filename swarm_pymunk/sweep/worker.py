@@ -10,6 +10,7 @@ import math
 import time
 import traceback
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -35,11 +36,15 @@ class RunOptions:
         keep_dir: save each Result directory under keep_dir/<run_id>/ (a path the workers
             can write: on a cluster, a shared filesystem); None to keep metrics only.
         video_dir: render each run's video to video_dir/<run_id>/video.mp4; None for none.
+        derive: a top-level function (pickled by name to the workers) of the finished
+            Result returning more row values, judged like the final metrics (the atlas's
+            per-criterion values); None for none.
     """
 
     success: dict[str, Threshold] | None = None
     keep_dir: str | None = None
     video_dir: str | None = None
+    derive: Callable[[Any], dict[str, Any]] | None = None
 
 
 def is_success(
@@ -144,6 +149,8 @@ def _simulate(runspec: RunSpec, options: RunOptions, out: _Outcome) -> None:
     if result.status == "interrupted":  # Ctrl-C reached this worker: not a finished run
         raise KeyboardInterrupt(result.reason)
     out.metrics = dict(result.metrics)
+    if options.derive is not None:
+        out.metrics.update(options.derive(result))
     out.status, out.reason = result.status, result.reason
     out.fingerprint = result.trajectory_digest()[:16]
     if out.status != "completed":
