@@ -663,11 +663,43 @@ class Record(Model):
     )
 
 
+class Success(Model):
+    """What counts as success in an atlas: each criterion is judged, and reported, apart."""
+
+    reached: Flag = Field(
+        True, description="Every robot within metrics.tolerance of ∂S in the last frame."
+    )
+    no_collision: Flag = Field(
+        True,
+        description="With repulsion: the closest approach of two bodies (min_separation) stays "
+        ">= separation × their diameter.",
+    )
+    separation: PositiveFloat = Field(
+        1.0, description="The no-collision threshold, in diameters (2 × the largest radius)."
+    )
+    graph_kept: Flag = Field(
+        True, description="With proximity: every edge of G_d is shorter than ε at the end."
+    )
+    steady: Literal["auto", "rest", "band"] = Field(
+        "auto",
+        description="How 'settled' is judged: rest (at rest on ∂S from some time to the end: "
+        "speed below metrics.speed_tolerance), band (every robot within metrics.tolerance of ∂S "
+        "over the last `window` s, moving or not) or auto (band for noise factors and scenarios "
+        "with a schedule or exploration, rest otherwise).",
+    )
+    window: PositiveFloat = Field(
+        10.0, description="The band criterion's stretch at the end of the run, s."
+    )
+
+
 class Metrics(Model):
     """Thresholds of the final metrics."""
 
     tolerance: PositiveFloat = Field(0.1, description="'On the boundary': distance to ∂S, m.")
     speed_tolerance: PositiveFloat = Field(0.05, description="'At rest': speed, m/s.")
+    success: Success = Field(
+        default_factory=Success, description="The atlas's success criteria (each kept apart)."
+    )
 
 
 class Render(Model):
