@@ -1,0 +1,247 @@
+"""Breaking points per failure mode: screening bracket → refinement → duration check.
+
+For every numeric factor of stage 1 and every mode of `modes` (and 'all', every criterion
+at once), the ladder's crossing of 50 % (`analysis.breaking_points`, on that mode's rates)
+is refined by `refine` on the atlas's runs, then the cells nearest the estimate are rerun
+at DURATION_FACTOR × the duration and refitted (`duration_estimate`): outside the refined
+interval, the breaking point depends on the run's length. The headline mode of a factor's
+side is the one that breaks first (nearest the nominal). `write_json` writes them all.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from swarm_pymunk.atlas.analysis import Level, breaking_points
+from swarm_pymunk.atlas.design import Factor
+from swarm_pymunk.atlas.fit import Fit, fit_logistic
+from swarm_pymunk.atlas.modes import Criterion, judge
+from swarm_pymunk.atlas.refine import Outcome, Refined, duration_cells, refine, side_rates
+
+__all__ = ["DURATION_FACTOR", "BreakingPoint", "Settings", "find_points", "write_json"]
+
+DURATION_FACTOR = 2.5
+"""The duration check reruns the cells beside a breaking point this many times longer."""
+
+JSON_NAME = "breaking_points.json"
+
+Rows = Callable[[Factor, list[tuple[Any, int]], float], list[dict[str, Any]]]
+"""rows(factor, [(value, seed)], duration) -> the runs' rows (run if the store lacks them)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Settings:
+    """How far to refine: `precision` (relative half-width), `budget` (runs per point)."""
+
+    precision: float = 0.05
+    budget: int = 60
+    batch: int = 4
+    duration: float = 0.0
+    duration_check: bool = True
+
+
+@dataclass(slots=True)
+class BreakingPoint:
+    """One refined breaking point of a factor for one mode (see the module docstring).
+
+    Attributes:
+        factor, mode, side: which ('above': success is lost as the factor grows).
+        fit: the refined fit; None when the runs in the bracket are all one outcome.
+        refined: the refinement (its data: every run in the bracket).
+        label: the mode's name on the page.
+        duration_fit: the fit of the runs at DURATION_FACTOR × the duration, or None.
+        duration_rate: fraction of those runs that met the mode (for all-one-outcome reruns).
+        headline: this mode breaks first on this side of this factor.
+    """
+
+    factor: Factor
+    mode: str
+    side: str
+    fit: Fit | None
+    refined: Refined
+    label: str = ""
+    duration_fit: Fit | None = None
+    duration_rate: float = math.nan
+    headline: bool = False
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def integer(self) -> bool:
+        """The factor takes integer values (reported as the integer bracket)."""
+        return self.refined.integer is not None
+
+    @property
+    def interval(self) -> tuple[float, float]:
+        """(low, high) of the 95 % interval (the integer bracket for integer factors)."""
+        if self.refined.integer is not None:
+            return float(self.refined.integer[0]), float(self.refined.integer[1])
+        if self.fit is None:
+            return self.refined.bracket
+        return self.fit.ci_low, self.fit.ci_high
+
+    @property
+    def estimate(self) -> float:
+        """The fitted 50 % point (the bracket's middle when the runs are one outcome)."""
+        if self.fit is not None:
+            return self.fit.estimate
+        return 0.5 * sum(self.refined.bracket)
+
+    @property
+    def duration_estimate(self) -> float | None:
+        """The 50 % point of the longer runs (None: they were all one outcome)."""
+        return self.duration_fit.estimate if self.duration_fit is not None else None
+
+    @property
+    def duration_sensitive(self) -> bool | None:
+        """The longer runs' estimate lies outside the interval (None: not checked)."""
+        if self.duration_fit is None:
+            if math.isnan(self.duration_rate):
+                return None
+            return True  # every rerun one outcome: the crossing left the cells checked
+        lo, hi = self.interval
+        return not lo <= self.duration_fit.estimate <= hi
+
+    def record(self) -> dict[str, Any]:
+        """The JSON record of breaking_points.json."""
+        lo, hi = self.interval
+        rates = side_rates(self.refined.data)
+        return {
+            "factor": self.factor.name,
+            "key": self.factor.key,
+            "mode": self.mode,
+            "side": self.side,
+            "estimate": _j(self.estimate),
+            "ci_low": _j(lo),
+            "ci_high": _j(hi),
+            "separated": bool(self.fit is None or self.fit.separated),
+            "open": list(self.fit.open) if self.fit is not None else [False, False],
+            "bracket": [_j(v) for v in self.refined.bracket],
+            "seeds": self.refined.seeds,
+            "runs": len(self.refined.data),
+            "refinement_runs": self.refined.runs,
+            "stop": self.refined.stop,
+            "levels": [[_j(x), k, n] for x, (k, n) in sorted(rates.items())],
+            "duration_sensitive": self.duration_sensitive,
+            "duration_estimate": _j(self.duration_estimate),
+            "headline": self.headline,
+            **self.extra,
+        }
+
+
+def _j(v: Any) -> Any:
+    if v is None:
+        return None
+    v = float(v)
+    return v if math.isfinite(v) else None
+
+
+def _integer(f: Factor) -> bool:
+    return all(isinstance(v, int) and not isinstance(v, bool) for v in f.levels)
+
+
+def _log_axis(f: Factor, lo: float, hi: float) -> bool:
+    """Log10 for multiplicative ladders: the factor's own flag, or a bracket of ratio >= 2.5."""
+    if lo <= 0 or _integer(f):
+        return False
+    return f.log or hi / lo >= 2.5
+
+
+def _outcomes(rows: list[dict[str, Any]], f: Factor, crit: list[Criterion], mode: str):
+    out: list[Outcome] = []
+    for r in rows:
+        if r.get("status") == "invalid" or r.get(f.key) is None:
+            continue
+        out.append((float(r[f.key]), int(r["seed"]), judge(r, crit)[mode]))
+    return out
+
+
+def find_points(  # long: per factor, per mode, per side: refine, then check the duration
+    f: Factor,
+    ladder_rows: list[dict[str, Any]],
+    crit: list[Criterion],
+    rows: Rows,
+    settings: Settings,
+) -> list[BreakingPoint]:
+    """The factor's refined breaking points, every mode and side (see the module docstring).
+
+    Args:
+        f: a numeric factor.
+        ladder_rows: stage 1's rows of its ladder (each with f.key set).
+        crit: the criteria that apply to its runs (`modes.criteria_for`).
+        rows: runs cells of the factor and returns their rows.
+        settings: precision, budget, the duration to multiply.
+    """
+    out: list[BreakingPoint] = []
+    # every mode's refinement counts seeds from the same start: cells two modes both ask
+    # for (often the first bisection) are one run, found in the store the second time
+    first_seed = 1 + max([int(r["seed"]) for r in ladder_rows] + [99])
+    for mode in [c.mode for c in crit] + ["all"]:
+        base = _outcomes(ladder_rows, f, crit, mode)
+        levels = []
+        for v in f.levels:
+            got = [ok for x, _, ok in base if x == float(v)]
+            rate = sum(got) / len(got) if got else math.nan
+            levels.append(Level(v, len(got), rate, math.nan, math.nan, math.nan))
+        for br in breaking_points(f, levels):
+            a, b = float(br.last_ok), float(br.first_bad)
+            log = _log_axis(f, min(a, b), max(a, b))
+            integer = _integer(f)
+
+            def evaluate(cells, duration=settings.duration, mode=mode, integer=integer):
+                got = rows(f, [(int(x) if integer else x, s) for x, s in cells], duration)
+                return _outcomes(got, f, crit, mode)
+
+            refined = refine(
+                evaluate, bracket=(a, b), data=base, log=log, integer=integer,
+                precision=settings.precision, budget=settings.budget, batch=settings.batch,
+                first_seed=first_seed,
+            )  # fmt: skip
+            label = next((c.label for c in crit if c.mode == mode), "every criterion")
+            point = BreakingPoint(f, mode, br.side, refined.fit, refined, label)
+            point.extra["duration"] = settings.duration
+            if settings.duration_check:
+                _check_duration(point, evaluate, settings)
+            out.append(point)
+    _mark_headlines(out)
+    return out
+
+
+def _check_duration(point: BreakingPoint, evaluate: Any, settings: Settings) -> None:
+    cells = [(x, s) for x, seeds in duration_cells(point.refined) for s in seeds]
+    if not cells:
+        return
+    long = evaluate(cells, duration=settings.duration * DURATION_FACTOR)
+    if not long:
+        return
+    lo, hi = point.refined.bracket
+    log = point.fit.log if point.fit is not None else False
+    point.duration_fit = fit_logistic(
+        [x for x, _, _ in long], [float(ok) for _, _, ok in long], log=log, lo=lo, hi=hi
+    )
+    point.duration_rate = sum(ok for _, _, ok in long) / len(long)
+
+
+def _mark_headlines(points: list[BreakingPoint]) -> None:
+    """Per side, the mode (not 'all') whose estimate is nearest the nominal breaks first."""
+    for side in ("above", "below"):
+        mine = [p for p in points if p.side == side and p.mode != "all"]
+        if not mine:
+            continue
+        nominal = float(mine[0].factor.nominal)
+        first = min(mine, key=lambda p: abs(p.estimate - nominal))
+        first.headline = True
+
+
+def write_json(
+    path: Path, scenario: str, points: list[BreakingPoint], meta: dict[str, Any]
+) -> Path:
+    """Write breaking_points.json: {scenario, ..meta, points: [record, ...]} into `path`."""
+    doc = {"scenario": scenario, **meta, "points": [p.record() for p in points]}
+    out = path / JSON_NAME
+    out.write_text(json.dumps(doc, indent=1, allow_nan=False) + "\n", encoding="utf-8")
+    return out
