@@ -19,6 +19,9 @@ from typing import Any
 
 from swarm_pymunk.atlas.analysis import Break, Level, breaking_points, interaction, level_stats
 from swarm_pymunk.atlas.design import Factor, Plan, edge_level, factors_for, plan_for
+from swarm_pymunk.atlas.modes import Criterion, criteria_for, derived, judge
+from swarm_pymunk.atlas.points import BreakingPoint, Settings
+from swarm_pymunk.atlas.stage import select_factors, stage_points
 from swarm_pymunk.input.scenario import load_scenario
 from swarm_pymunk.sweep.effects import describe, factor_effect
 from swarm_pymunk.sweep.expand import RunSpec, expand
@@ -91,6 +94,10 @@ class AtlasResult:
     html: Path | None = None
     png: Path | None = None
     tolerance: float = 0.1
+    points: list[BreakingPoint] = field(default_factory=list)
+    criteria: dict[str, list[Criterion]] = field(default_factory=dict)
+    checks: list[dict[str, Any]] = field(default_factory=list)
+    json: Path | None = None
 
     def _repr_html_(self) -> str:
         """Jupyter's view: the atlas page (its images are embedded)."""
@@ -112,15 +119,21 @@ class _Runs:
         self.specs: dict[str, RunSpec] = {}
         self.ran = self.resumed = 0
 
-    def expand(self, parameters: dict[str, list[Any]], context: dict[str, Any]) -> list[RunSpec]:
+    def expand(
+        self,
+        parameters: dict[str, list[Any]],
+        context: dict[str, Any],
+        seeds: list[int] | None = None,
+        duration: float | None = None,
+    ) -> list[RunSpec]:
         """The runs of a grid over `parameters` (every seed), with fixed overrides."""
         spec = load_sweep(
             {
                 "base": str(self.path),
                 "parameters": parameters,
                 "overrides": {**self.plan.fixed, **context},
-                "seeds": list(self.plan.seeds),
-                "duration": self.plan.duration,
+                "seeds": list(self.plan.seeds if seeds is None else seeds),
+                "duration": self.plan.duration if duration is None else duration,
                 "success": self.plan.success,
                 "invalid": "record",
             }
@@ -136,7 +149,7 @@ class _Runs:
         local = e["scheduler"] in (None, "local")
         parallel = max(1, min(e["parallel"], len(runs)))
         _check_runs_memory(runs, parallel, e["memory_limit"], local)
-        options = RunOptions(success={k: Threshold(**v) for k, v in self.plan.success.items()})
+        options = self.options()
         ran, resumed = execute_runs(
             runs,
             self.store,
@@ -147,6 +160,11 @@ class _Runs:
         )
         self.ran += ran
         self.resumed += resumed
+
+    def options(self) -> RunOptions:
+        """What the workers do besides simulating: the plan's thresholds, `modes.derived`."""
+        success = {k: Threshold(**v) for k, v in self.plan.success.items()}
+        return RunOptions(success=success, derive=derived)
 
     def rows(self, runs: list[RunSpec]) -> list[dict[str, Any]]:
         """Stored rows of `runs`, in order (missing ones left out)."""
@@ -179,6 +197,10 @@ def run_atlas(  # long: the three stages in order, each a few lines
     progress: Progress | None = None,
     memory_limit: int | None = None,
     videos: bool = True,
+    only: list[str] | None = None,
+    precision: float = 0.05,
+    budget: int = 60,
+    duration_check: bool = True,
 ) -> AtlasResult:
     """Run (or resume) the atlas of a scenario and write atlas.html and atlas.png.
 
@@ -191,6 +213,11 @@ def run_atlas(  # long: the three stages in order, each a few lines
         progress: told of every finished run, stage by stage.
         memory_limit: bytes the runs may hold (`swarm_pymunk.input.budget`), or None.
         videos: render the best and worst runs' videos.
+        only: names of the factors to study (default: all), e.g. ['ground_friction'].
+        precision: refine each breaking point until its 95 % interval is within ± this
+            fraction of the estimate (`refine`) ...
+        budget: ... or this many refinement runs are spent (per breaking point).
+        duration_check: rerun the cells beside each breaking point at 2.5 × the duration.
 
     Raises:
         ScenarioError: the scenario is invalid. BudgetError, StoreError, SweepRuntimeError:
@@ -200,9 +227,12 @@ def run_atlas(  # long: the three stages in order, each a few lines
     path = Path(scenario_path).resolve()
     scenario = load_scenario(path)
     factors, plan = factors_for(scenario, quick=quick), plan_for(scenario, quick=quick)
+    factors = select_factors(factors, only)
     out_dir = Path(out) if out is not None else default_out(scenario_path)
     _prepare(out_dir)
     result = AtlasResult(scenario.name, out_dir, quick, plan, tolerance=scenario.metrics.tolerance)
+    result.criteria = {f.name: criteria_for(scenario, f.key) for f in factors}
+    settings = Settings(precision, budget, duration=plan.duration, duration_check=duration_check)
     parallel = (workers or os.cpu_count() or 1) if scheduler in (None, "local") else 1
     execute = {
         "workers": workers,
@@ -214,9 +244,10 @@ def run_atlas(  # long: the three stages in order, each a few lines
     with Store(out_dir / STORE_NAME) as store:
         runs = _Runs(path, plan, store, execute)
         ladders = _stage1(runs, factors, result)
+        refined = stage_points(runs, scenario, result, settings)
         corners = _stage2(runs, result)
         grids = _stage3(runs, result)
-        every = [r for group in (ladders, corners, grids) for r in group]
+        every = [r for group in (ladders, refined, corners, grids) for r in group]
         rows = runs.rows(list({r.run_id: r for r in every}.values()))
         write_tables(out_dir, rows, [f.key for f in factors])
         result.total = len({r.run_id for r in every})
@@ -228,9 +259,11 @@ def run_atlas(  # long: the three stages in order, each a few lines
                     result.videos[row["run_id"]] = _render_one(
                         out_dir, row, runs.specs[row["run_id"]]
                     )
+    from swarm_pymunk.atlas.stage import write_points
     from swarm_pymunk.atlas.text import findings
 
     result.findings = findings(result)
+    result.json = write_points(result)
     result.wall_time = time.perf_counter() - t0
     from swarm_pymunk.atlas.page import write_page
 
@@ -256,8 +289,15 @@ def _stage1(runs: _Runs, factors: list[Factor], result: AtlasResult) -> list[Run
     every = [r for rs in by_factor.values() for r in rs]
     runs.run(every)
     rows = {r["run_id"]: r for r in runs.rows(every)}
+    every_row = rows
     for f in factors:
         mine = by_factor[f.name]
+        crit = result.criteria[f.name]  # success: every criterion of this factor's ladder
+        rows = {
+            r.run_id: {**every_row[r.run_id], "success": judge(every_row[r.run_id], crit)["all"]}
+            for r in mine
+            if r.run_id in every_row
+        }
         levels = [
             level_stats(v, _select(mine, rows, {f.key: v}), runs.plan.success) for v in f.levels
         ]
