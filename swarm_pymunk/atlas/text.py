@@ -140,7 +140,22 @@ def grid_sentence(grid: Grid) -> str:
 
 
 def findings(result: AtlasResult) -> list[str]:
-    """Every sentence of the page, in order: the factors, then the grids."""
-    out = [factor_sentence(fr, result) for fr in result.factors]
+    """Every sentence of the page, in order: the factors, the checks, then the grids.
+
+    A factor with refined breaking points (`points`) is said by `cite.points_sentence`
+    (estimate, interval, the mode that breaks first, the duration check) instead of the
+    ladder's interpolation.
+    """
+    from swarm_pymunk.atlas.cite import check_sentence, points_sentence
+
+    out = []
+    for fr in result.factors:
+        mine = [p for p in result.points if p.factor.name == fr.factor.name]
+        refined = points_sentence(short(fr.factor), mine) if mine else None
+        out.append(refined or factor_sentence(fr, result))
+    alone = [p for p in result.points if p.factor.name == "ground_friction_alone"]
+    if alone:
+        out.append(points_sentence("floor friction without interactions", alone) or "")
+    out += [check_sentence(c) for c in result.checks]
     out += [grid_sentence(g) for g in result.grids]
-    return out
+    return [s for s in out if s]
