@@ -199,6 +199,9 @@ def _add_atlas(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
     atlas.add_argument("--no-videos", action="store_true", help="skip the best and worst videos")
     atlas.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_memory_limit(atlas, machine=True)
+    from swarm_pymunk.atlas.options import add_arguments
+
+    add_arguments(atlas)
 
 
 def _add_others(add: Callable[[str, str], argparse.ArgumentParser]) -> None:
@@ -513,6 +516,7 @@ def _sweep(args: argparse.Namespace) -> int:
 
 def _atlas(args: argparse.Namespace) -> int:
     from swarm_pymunk.atlas import default_out, run_atlas
+    from swarm_pymunk.atlas.options import refine_kwargs
     from swarm_pymunk.input import budget
     from swarm_pymunk.run.interrupts import sigterm_as_interrupt
     from swarm_pymunk.sweep import SweepWarning
@@ -528,6 +532,7 @@ def _atlas(args: argparse.Namespace) -> int:
                 progress=_SweepBar(args.quiet, "atlas"),
                 memory_limit=budget.memory_limit(args.memory_limit, machine=True),
                 videos=not args.no_videos,
+                **refine_kwargs(args),
             )
     except KeyboardInterrupt:
         where = args.out if args.out is not None else default_out(args.scenario)
