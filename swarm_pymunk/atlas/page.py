@@ -155,6 +155,8 @@ def write_page(result: AtlasResult) -> None:
         "<h2>Findings</h2><ul class='findings'>",
         *(f"<li>{html.escape(s)}</li>" for s in result.findings),
         "</ul>",
+        "<h2>Breaking points</h2>",
+        _points(result),
         "<h2>Factors one at a time</h2>",
         _img(panels, "success rate per factor"),
         *(_factor_table(fr) for fr in result.factors),
@@ -179,6 +181,13 @@ def write_page(result: AtlasResult) -> None:
     )
     result.html = out / "atlas.html"
     result.html.write_text(doc, encoding="utf-8")
+
+
+def _points(result: AtlasResult) -> str:
+    """The refined breaking points: table and fitted curves (`curves`)."""
+    from swarm_pymunk.atlas.curves import points_html
+
+    return points_html(result)
 
 
 def _panels(fig: Any, result: AtlasResult) -> None:
