@@ -100,11 +100,15 @@ render: {size: [200, 150], fps: 10, speed: 4.0}
 """
 
 
+QUICK = ("--quick", "--workers", "2", "--budget", "0", "--no-duration-check")
+"""The ladders and pairs only: refinement is tested in test_atlas_points."""
+
+
 @pytest.fixture(scope="module")
 def atlas(tmp_path_factory: pytest.TempPathFactory):
     d = tmp_path_factory.mktemp("atlas")
     (d / "tiny.yaml").write_text(TINY)
-    r = cli("atlas", str(d / "tiny.yaml"), "--quick", "--workers", "2", "--out", str(d / "out"))
+    r = cli("atlas", str(d / "tiny.yaml"), *QUICK, "--out", str(d / "out"))
     return d, r
 
 
@@ -133,7 +137,7 @@ def test_the_atlas_resumes_every_finished_run(atlas) -> None:
     d, first = atlas
     assert first.returncode == 0, first.stderr
     before = (d / "out" / "atlas.html").read_text()
-    r = cli("atlas", str(d / "tiny.yaml"), "--quick", "--workers", "2", "--out", str(d / "out"))
+    r = cli("atlas", str(d / "tiny.yaml"), *QUICK, "--out", str(d / "out"))
     assert r.returncode == 0, r.stderr
     m = re.search(r"(\d+) runs \((\d+) resumed, 0 run now\)", r.stderr)
     assert m and m.group(1) == m.group(2)

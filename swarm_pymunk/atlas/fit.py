@@ -156,8 +156,9 @@ def fit_logistic(  # long: the fit, then the two ends of the interval
         a, c = sorted(sep[:2])
         tied = u[(u > a) & (u < c)]  # quasi-separation: the step is at the tied level
         mid = float(tied[0]) if len(tied) else 0.5 * (a + c)
+        xs = np.asarray(x, dtype=float)  # the bracket's ends as tried, not through the axis
         return Fit(
-            _unaxis(mid, log), _unaxis(a, log), _unaxis(c, log),
+            _unaxis(mid, log), float(xs[u == a][0]), float(xs[u == c][0]),
             sep[2] * math.inf, True, (False, False), len(u), log,
         )  # fmt: skip
     span = max(u_hi - u_lo, float(np.ptp(u)), 1e-12)

@@ -78,6 +78,7 @@ def _friction(
         f = dataclasses.replace(
             fr.factor,
             name="ground_friction_alone",
+            label=fr.factor.label + ", without interactions",
             context={**fr.factor.context, "control.interactions": []},
         )
         ladder = runs.expand({f.key: list(f.levels)}, f.context)

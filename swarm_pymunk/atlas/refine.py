@@ -180,7 +180,7 @@ def _design(fit: Fit | None, lo: float, hi: float, log: bool, tried: set[float])
 
 
 def duration_cells(
-    refined: Refined, *, cells: int = 4, seeds: int = 6
+    refined: Refined, *, cells: int = 4, seeds: int = 4
 ) -> list[tuple[float, list[int]]]:
     """The points nearest the estimate, each with its seeds: what the duration check reruns.
 
