@@ -72,3 +72,83 @@ def test_separated_screening_is_bisected_on_the_log_axis() -> None:
     r = refine(evaluate, bracket=(0.01, 0.1), data=screen, log=True, budget=40)
     assert seen[4] == pytest.approx(math.sqrt(0.001), rel=1e-5)  # the geometric midpoint
     assert r.fit.separated and r.fit.ci_low < 0.05 <= r.fit.ci_high and r.stop == "budget"
+
+
+ONE = """\
+name: one-robot
+duration: 0.02
+physics: {dt: 0.01}
+control: {shape_gain: 1.0e-9}
+robots:
+  count: 1
+  radius: 0.2
+  start: {kind: positions, xy: [[5.0, 0.0]]}
+shape: {kind: circle, center: [0.0, 0.0], radius: 5.0}
+metrics: {tolerance: 0.3}
+"""
+# One robot started at 5 m from the centre, jittered by the atlas's ±0.25 m per seed, for two
+# ticks with next to no shape force (it does not move, so 2.5× the duration changes
+# nothing). With the circle's radius R as the factor it is on ∂S (within 0.3 m) iff
+# |5 + jx − R| <= 0.3 (jx uniform in ±0.25; jy adds < 0.007 m): success is 50 % at R = 5.3
+# and at R = 4.7 exactly, noisy from seed to seed.
+
+
+def test_a_known_threshold_of_a_real_scenario_is_inside_the_interval(tmp_path) -> None:
+    from swarm_pymunk.atlas.design import Factor, plan_for
+    from swarm_pymunk.atlas.modes import criteria_for
+    from swarm_pymunk.atlas.points import Settings, find_points
+    from swarm_pymunk.atlas.stage import _Cells
+    from swarm_pymunk.atlas.study import _Runs
+    from swarm_pymunk.input.scenario import load_scenario
+    from swarm_pymunk.sweep.store import Store
+
+    (tmp_path / "one.yaml").write_text(ONE)
+    scenario = load_scenario(tmp_path / "one.yaml")
+    plan = plan_for(scenario)
+    assert plan.fixed == {"robots.start.jitter": 0.25}
+    f = Factor("radius", "circle radius (m)", "shape.radius", (4.0, 4.5, 5.0, 5.5, 6.0), 5.0)
+    crit = [c for c in criteria_for(scenario, f.key) if c.mode == "reached"]
+    execute = {"workers": 1, "scheduler": None, "progress": None, "memory_limit": None}
+    widths = []
+    with Store(tmp_path / "results.sqlite") as store:
+        runs = _Runs(tmp_path / "one.yaml", plan, store, {**execute, "parallel": 1})
+        ladder = runs.expand({f.key: list(f.levels)}, {})
+        runs.run(ladder)
+        pairs = zip(runs.rows(ladder), ladder, strict=True)
+        rows = [{**r, f.key: s.overrides[f.key]} for r, s in pairs]
+        for precision in (0.05, 0.01):
+            settings = Settings(precision, budget=160, duration=plan.duration)
+            points = find_points(f, rows, crit, _Cells(runs), settings)
+            got = {p.side: p for p in points if p.mode == "reached"}
+            assert set(got) == {"above", "below"}
+            for p in got.values():
+                assert p.refined.stop == "precision" and p.fit.halfwidth() <= precision
+                assert p.duration_sensitive is False  # two ticks or five: the same runs
+            widths.append({s: p.fit.ci_high - p.fit.ci_low for s, p in got.items()})
+            above = got["above"].fit
+            assert above.ci_low < 5.3 < above.ci_high
+    # at ±1 % both sides hold the truth (±5 % below: 4.72-4.89 after 24 runs, a miss of
+    # the kind a 95 % interval makes; how often: test_the_interval_covers_the_truth_...)
+    below = got["below"].fit
+    assert below.ci_low < 4.7 < below.ci_high
+    assert all(widths[1][s] < 0.6 * widths[0][s] for s in ("above", "below"))
+
+
+def test_the_interval_covers_the_truth_in_about_95_percent_of_replications() -> None:
+    # the one-robot scenario's step as a pure model (success iff x >= 4.7 + jx, jx uniform
+    # in ±0.25), replicated with 100 independent seed streams: the refined interval should
+    # hold 4.7 in ~95 % of them; measured 0.90 (0.93 over 200), below nominal as sequential
+    # stopping makes it (a narrow interval by chance ends the refinement)
+    def replicate(rep: int) -> bool:
+        def u(seed: int) -> float:
+            return float(np.random.default_rng([rep, seed]).random())
+
+        def evaluate(cells):
+            return [(x, s, x >= 4.7 + 0.5 * (u(s) - 0.5)) for x, s in cells]
+
+        screen = evaluate([(x, s) for x in (4.5, 5.0) for s in (0, 1, 2)])
+        r = refine(evaluate, bracket=(5.0, 4.5), data=screen, log=False, precision=0.05)
+        return r.fit.ci_low < 4.7 < r.fit.ci_high
+
+    coverage = np.mean([replicate(k) for k in range(100)])
+    assert 0.85 <= coverage <= 1.0

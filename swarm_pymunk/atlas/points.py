@@ -55,7 +55,9 @@ class BreakingPoint:
         refined: the refinement (its data: every run in the bracket).
         label: the mode's name on the page.
         duration_fit: the fit of the runs at DURATION_FACTOR × the duration, or None.
-        duration_rate: fraction of those runs that met the mode (for all-one-outcome reruns).
+        duration_rate: fraction of those runs that met the mode (NaN: not checked).
+        duration_value: the estimate at the longer duration (`_check_duration`), or None.
+        duration_changed: reruns whose outcome differs from the same cell's shorter run.
         headline: this mode breaks first on this side of this factor.
     """
 
@@ -67,6 +69,8 @@ class BreakingPoint:
     label: str = ""
     duration_fit: Fit | None = None
     duration_rate: float = math.nan
+    duration_value: float | None = None
+    duration_changed: int = 0
     headline: bool = False
     extra: dict[str, Any] = field(default_factory=dict)
 
@@ -93,18 +97,24 @@ class BreakingPoint:
 
     @property
     def duration_estimate(self) -> float | None:
-        """The 50 % point of the longer runs (None: they were all one outcome)."""
-        return self.duration_fit.estimate if self.duration_fit is not None else None
+        """The estimate at the longer duration (None: not checked, or no crossing there)."""
+        return self.duration_value
 
     @property
     def duration_sensitive(self) -> bool | None:
-        """The longer runs' estimate lies outside the interval (None: not checked)."""
-        if self.duration_fit is None:
-            if math.isnan(self.duration_rate):
-                return None
-            return True  # every rerun one outcome: the crossing left the cells checked
+        """The longer runs' estimate lies outside the interval (None: not checked).
+
+        Every rerun with the outcome of its shorter run: not sensitive. Reruns of one
+        outcome where the shorter ones had both: the crossing left the cells, sensitive.
+        """
+        if math.isnan(self.duration_rate):
+            return None
+        if self.duration_changed == 0:
+            return False
+        if self.duration_value is None:
+            return True
         lo, hi = self.interval
-        return not lo <= self.duration_fit.estimate <= hi
+        return not lo <= self.duration_value <= hi
 
     def record(self) -> dict[str, Any]:
         """The JSON record of breaking_points.json."""
@@ -212,18 +222,36 @@ def find_points(  # long: per factor, per mode, per side: refine, then check the
 
 
 def _check_duration(point: BreakingPoint, evaluate: Any, settings: Settings) -> None:
+    """Rerun the cells beside the estimate at DURATION_FACTOR × the duration (same seeds).
+
+    The estimate at the longer duration is the refined estimate moved by the paired shift:
+    the fit of the longer runs minus the fit of the same cells' shorter runs (on the fit's
+    axis), so the few cells rerun are compared with themselves, not with all the runs.
+    """
     cells = [(x, s) for x, seeds in duration_cells(point.refined) for s in seeds]
     if not cells:
         return
     long = evaluate(cells, duration=settings.duration * DURATION_FACTOR)
     if not long:
         return
+    short = {(x, s): ok for x, s, ok in point.refined.data}
+    point.duration_rate = sum(ok for _, _, ok in long) / len(long)
+    point.duration_changed = sum(ok != short.get((x, s), ok) for x, s, ok in long)
     lo, hi = point.refined.bracket
     log = point.fit.log if point.fit is not None else False
-    point.duration_fit = fit_logistic(
-        [x for x, _, _ in long], [float(ok) for _, _, ok in long], log=log, lo=lo, hi=hi
-    )
-    point.duration_rate = sum(ok for _, _, ok in long) / len(long)
+
+    def fit(runs: list[Outcome]) -> Fit | None:
+        xs, ys = [x for x, _, _ in runs], [float(ok) for _, _, ok in runs]
+        return fit_logistic(xs, ys, log=log, lo=lo, hi=hi)
+
+    point.duration_fit = fit(long)
+    before = fit([(x, s, short[(x, s)]) for x, s, _ in long if (x, s) in short])
+    if point.duration_changed == 0:
+        point.duration_value = point.estimate
+    elif point.duration_fit is not None and before is not None:
+        u = (lambda v: math.log10(v)) if log else (lambda v: v)
+        moved = u(point.estimate) + u(point.duration_fit.estimate) - u(before.estimate)
+        point.duration_value = 10**moved if log else moved
 
 
 def _mark_headlines(points: list[BreakingPoint]) -> None:

@@ -11,11 +11,12 @@ the bracket and puts `batch` fresh seeds at the points that narrow the interval 
 - a fit: its estimate x50 and the two ends of its interval (clamped into the bracket), so
   the seeds go where success is between about 15 % and 85 %.
 
-It stops when the interval's half-width is within `precision` of the estimate (0.05: ±5 %),
-or when `budget` runs are spent. Integer factors (delay in ticks) bisect to two adjacent
-integers (either side of the fitted x50 once there is a fit, else the tried levels either
-side of 50 %) and then add seeds on both sides, until each has `batch` × 3 runs or the
-budget is spent: they are reported as that bracket with the success at each side.
+It stops when the interval's half-width is within `precision` of the estimate (0.05: ±5 %)
+after at least MIN_RUNS × batch refinement runs, or when `budget` runs are spent. Integer
+factors (delay in ticks) bisect to two adjacent integers (either side of the fitted x50
+once there is a fit, else the tried levels either side of 50 %) and then add seeds on both
+sides, until each has `batch` × 3 runs or the budget is spent: they are reported as that
+bracket with the success at each side.
 
 `evaluate(cells)` runs each (x, seed) and returns (x, seed, met) per run (the study runs
 them through the store, so a repeated run costs nothing). Every refinement run has a seed
@@ -31,7 +32,12 @@ from dataclasses import dataclass, field
 
 from swarm_pymunk.atlas.fit import Fit, fit_logistic
 
-__all__ = ["Outcome", "Refined", "duration_cells", "refine", "side_rates"]
+__all__ = ["MIN_RUNS", "Outcome", "Refined", "duration_cells", "refine", "side_rates"]
+
+MIN_RUNS = 4
+"""Rounds' worth (× batch) of refinement runs before the precision may stop it: an interval
+that is narrow by chance after one or two rounds would otherwise end the refinement early,
+and stopping on the first narrow interval lowers its coverage below 95 %."""
 
 Outcome = tuple[float, int, bool]
 """One run: (factor value, seed, criterion met)."""
@@ -145,7 +151,12 @@ def refine(  # long: one loop, three designs (integer, separated, fitted)
                 points = [float(x) for x in short]
             else:
                 points = [float(round(_mid(p, f, False)))]
-        elif out.fit is not None and not out.fit.separated and out.fit.halfwidth() <= precision:
+        elif (
+            out.fit is not None
+            and not out.fit.separated
+            and out.fit.halfwidth() <= precision
+            and out.runs >= MIN_RUNS * batch
+        ):
             out.stop = "precision"
             return out
         else:

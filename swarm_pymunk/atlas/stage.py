@@ -57,13 +57,15 @@ class _Cells:
         self.specs: dict[str, RunSpec] = {}
 
     def _run(self, specs: list[RunSpec]) -> None:
-        """Run a refinement round: here when it has at most IN_PROCESS new runs, else pooled.
+        """Run a refinement round here (at most IN_PROCESS new runs, or one worker), or pooled.
 
         A fresh process pool per round of a few runs costs more than the runs themselves.
         """
         done = self.runs.store.done_ids()
         todo = [r for r in {r.run_id: r for r in specs}.values() if r.run_id not in done]
-        if len(todo) > IN_PROCESS or self.runs.execute["scheduler"] is not None:
+        e = self.runs.execute
+        pooled = e["scheduler"] is not None or (e["workers"] or 2) > 1
+        if pooled and len(todo) > IN_PROCESS:
             self.runs.run(specs)
             return
         from swarm_pymunk.sweep.worker import run_one
