@@ -1,5 +1,9 @@
 """Breaking points and interactions from the atlas's runs (rates per level, pure).
 
+These are the screening's: where the ladder brackets a crossing of 50 %, the atlas then
+refines it with a fitted curve and a 95 % interval (`points`, `refine`, `fit`), and the
+findings quote the refined value.
+
 Breaking point (the definition the page and the README quote): for an ordered factor whose
 ladder x_0 < ... < x_m holds the nominal x_n, walk from the nominal outward, once upward and
 once downward. The breaking point on a side is where the success rate first falls below
