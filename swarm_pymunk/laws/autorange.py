@@ -66,7 +66,9 @@ def fitting_spacing(shape: Shape, n: int, resolution: int = 600) -> float:
     Bisection on the walk's count (60 halvings of [L/4n, 1.05 L/n]); a shape with no closed
     curve raises ValueError.
     """
-    from swarm_pymunk.shapes.capacity import _closed_curves, _count, _length
+    from swarm_pymunk.shapes.tangent import circles_on as _count
+    from swarm_pymunk.shapes.tangent import closed_curves as _closed_curves
+    from swarm_pymunk.shapes.tangent import curve_length as _length
 
     curves, _ = _closed_curves(shape.boundary(resolution))
     if not curves:

@@ -38,6 +38,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from swarm_pymunk.shapes.base import Shape
+from swarm_pymunk.shapes.tangent import (
+    MAX_SAMPLES,
+    MAX_WALKED,
+    circles_on,
+    closed_curves,
+    curve_length,
+    resample,
+    tangent_circle_count,
+    too_long,
+)
 
 __all__ = [
     "MAX_SAMPLES",
@@ -47,14 +57,6 @@ __all__ = [
     "assess",
     "tangent_circle_count",
 ]
-
-MAX_SAMPLES = 200_000
-"""Most points of any resampling of ∂S (bounds time and memory on huge or finely cut shapes)."""
-
-MAX_WALKED = 20_000
-"""Most tangent circles placed one by one on a curve; above, N = ⌊L / 2d⌋ (approximate)."""
-
-_WALK_STEPS = 16  # resampling steps per circle radius d of the walk
 
 
 @dataclass(frozen=True, slots=True)
@@ -215,20 +217,20 @@ def assess(
         raise ValueError(f"delta must be positive, got {delta}")
     if epsilon is not None and not epsilon > 0:
         raise ValueError(f"epsilon must be positive, got {epsilon}")
-    curves, open_curves = _closed_curves(shape.boundary(resolution))
+    curves, open_curves = closed_curves(shape.boundary(resolution))
     if not curves:
         raise ValueError(
             f"the sampled zero set of the shape has no closed curve ({open_curves} open)"
         )
-    length = sum(_length(c) for c in curves)
-    n_max = _count(curves, delta) if delta is not None else None
-    n_min = _count(curves, epsilon) if epsilon else None
-    approximate = any(_too_long(c, d) for c in curves for d in (delta, epsilon) if d is not None)
+    length = sum(curve_length(c) for c in curves)
+    n_max = circles_on(curves, delta) if delta is not None else None
+    n_min = circles_on(curves, epsilon) if epsilon else None
+    approximate = any(too_long(c, d) for c in curves for d in (delta, epsilon) if d is not None)
     x0, y0, x1, y1 = shape.bounds
     size = max(x1 - x0, y1 - y0, 1e-9)
     step = min(delta / 8.0, length / 4000.0) if delta is not None else length / 4000.0
     step = max(step, length / MAX_SAMPLES)
-    dense = [_resample(c, step) for c in curves]
+    dense = [resample(c, step) for c in curves]
     pts = np.concatenate(dense + curves)  # the curves' own vertices catch sharp tips
     kappa = np.abs(implicit_curvature(shape, pts, h=min(1e-3 * size, 0.25 * step)))
     k = int(np.argmax(kappa))
@@ -236,7 +238,7 @@ def assess(
     narrow, count = ((), 0)
     if delta is not None:  # δ/8 resolves passages narrower than δ; at most 20 000 samples
         coarse = max(delta / 8.0, length / 20000.0)
-        narrow, count = _narrow_passages([_resample(c, coarse) for c in curves], delta)
+        narrow, count = _narrow_passages([resample(c, coarse) for c in curves], delta)
     return CapacityReport(
         delta=None if delta is None else float(delta),
         epsilon=float(epsilon) if epsilon else None,
@@ -254,74 +256,6 @@ def assess(
     )
 
 
-def tangent_circle_count(curve: np.ndarray, d: float) -> int:
-    """Tangent circles of radius d with centres on a closed polyline (M, 2) (the Appendix).
-
-    See the module docstring for the convention. "Would intersect the first circle" is
-    tested only on the closing stretch, the last πd of arclength before the start (on a
-    curve with ρ >= d every chord shorter than 2d spans less arclength than that); a walk
-    that merely passes near the start across a stroke goes on. A curve too short for a
-    second circle gives 1. The polyline's segments should be short against d (the walk
-    interpolates linearly between vertices).
-    """
-    pts = np.asarray(curve, dtype=float)
-    if np.allclose(pts[0], pts[-1]):
-        pts = pts[:-1]
-    pts = np.vstack([pts, pts[:1]])  # walk ends back at the start
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
-    total = arc[-1]
-    start = pts[0]
-    two_d = 2.0 * d
-    count = 1
-    cur = start
-    i = 0  # the walk is on segment [i, i+1]
-    while True:
-        j = _first_beyond(pts, i + 1, cur, two_d)
-        if j < 0:
-            return count
-        # j: the first vertex at chord >= 2d; the crossing is in [j-1, j]
-        a, b = pts[j - 1], pts[j]
-        cur, t = _circle_crossing(a, b, cur, two_d)
-        i = j - 1
-        remaining = total - (arc[i] + t * (arc[j] - arc[i]))
-        closing = remaining <= math.pi * d
-        if closing and np.linalg.norm(cur - start) < two_d * (1.0 - 1e-9):
-            return count
-        count += 1
-
-
-def _first_beyond(pts: np.ndarray, start: int, c: np.ndarray, r: float) -> int:
-    """Index of the first vertex from `start` on at distance >= r from c, or -1.
-
-    Searched in windows that double, so a walk costs about its length, not its length
-    times the number of circles.
-    """
-    width = 64
-    while start < len(pts):
-        stop = min(start + width, len(pts))
-        ahead = np.flatnonzero(np.linalg.norm(pts[start:stop] - c, axis=1) >= r)
-        if len(ahead):
-            return start + int(ahead[0])
-        start, width = stop, 2 * width
-    return -1
-
-
-def _circle_crossing(
-    a: np.ndarray, b: np.ndarray, c: np.ndarray, r: float
-) -> tuple[np.ndarray, float]:
-    """The point a + t (b − a) at distance r from c, with |a − c| < r <= |b − c|; and t."""
-    ab = b - a
-    ac = a - c
-    qa = float(ab @ ab)
-    qb = 2.0 * float(ab @ ac)
-    qc = float(ac @ ac) - r * r
-    if qa <= 0:
-        return b.copy(), 1.0
-    disc = max(qb * qb - 4 * qa * qc, 0.0)
-    t = min(max((-qb + math.sqrt(disc)) / (2 * qa), 0.0), 1.0)  # the larger root
-    return a + t * ab, t
-
-
 def implicit_curvature(shape: Shape, q: np.ndarray, h: float) -> np.ndarray:
     """Curvature κ (N,) of the level sets of s at q (N, 2): ∇·(∇s/‖∇s‖), 1/m.
 
@@ -333,64 +267,6 @@ def implicit_curvature(shape: Shape, q: np.ndarray, h: float) -> np.ndarray:
     g = shape.gradient(probe).reshape(4, len(q), 2)
     unit = g / np.maximum(np.linalg.norm(g, axis=2, keepdims=True), 1e-300)
     return (unit[0, :, 0] - unit[1, :, 0] + unit[2, :, 1] - unit[3, :, 1]) / (2.0 * h)
-
-
-def _count(curves: list[np.ndarray], d: float) -> int:
-    """Tangent circles summed over components, each walked on a resampling at d/16.
-
-    A curve that would take more than MAX_WALKED circles counts ⌊length / 2d⌋ instead.
-    """
-    total = 0
-    for c in curves:
-        if _too_long(c, d):
-            total += int(_length(c) // (2.0 * d))
-        else:
-            most = 2 * _WALK_STEPS * (MAX_WALKED + 1)
-            total += tangent_circle_count(_resample(c, d / _WALK_STEPS, most), d)
-    return total
-
-
-def _too_long(curve: np.ndarray, d: float) -> bool:
-    """True when the curve takes more than MAX_WALKED circles of radius d."""
-    return _length(curve) / (2.0 * d) > MAX_WALKED
-
-
-def _closed_curves(lines: list[np.ndarray]) -> tuple[list[np.ndarray], int]:
-    """The closed curves among sampled polylines (closing point dropped), and the open count.
-
-    Closed: the gap from the last point back to the first is no longer than the longest
-    step along the curve (1.5× for rounding), so an uneven sampling still closes; a contour
-    cut by the edge of the sampled region has its ends far apart.
-    """
-    closed, n_open = [], 0
-    for line in lines:
-        line = np.asarray(line, dtype=float)
-        if len(line) < 3 or not np.isfinite(line).all():
-            n_open += len(line) >= 3
-            continue
-        gap = float(np.linalg.norm(line[0] - line[-1]))
-        steps = np.linalg.norm(np.diff(line, axis=0), axis=1)
-        if gap == 0.0:
-            closed.append(line[:-1])
-        elif gap <= 1.5 * float(steps.max()) + 1e-12:
-            closed.append(line)
-        else:
-            n_open += 1
-    return closed, n_open
-
-
-def _length(curve: np.ndarray) -> float:
-    pts = np.vstack([curve, curve[:1]])
-    return float(np.sum(np.linalg.norm(np.diff(pts, axis=0), axis=1)))
-
-
-def _resample(curve: np.ndarray, step: float, most: int = MAX_SAMPLES) -> np.ndarray:
-    """Points evenly spaced along the closed curve, about `step` apart (at most `most`)."""
-    pts = np.vstack([curve, curve[:1]])
-    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
-    n = min(max(int(math.ceil(arc[-1] / step)), 8), most)
-    t = np.arange(n) * (arc[-1] / n)
-    return np.column_stack([np.interp(t, arc, pts[:, 0]), np.interp(t, arc, pts[:, 1])])
 
 
 def _narrow_passages(

@@ -29,13 +29,24 @@ exceeded, by at most MIN_CHORD / 2.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 from numba import njit
 
-if TYPE_CHECKING:
-    from swarm_pymunk.shapes.base import Shape
+
+class ShapeField(Protocol):
+    """What the distance needs of a shape (`shapes.base.Shape` is one): s, ∇s and ∂S.
+
+    A protocol, so that `base` imports this module and not the reverse.
+    """
+
+    def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """s(q) (N,) and ∇s(q) (N, 2) for positions q (N, 2), metres."""
+
+    def boundary(self, resolution: int = 400) -> list[np.ndarray]:
+        """The zero set as polylines, each (M, 2), metres."""
+
 
 TOLERANCE = 1e-4
 """How far a chord of the sampled boundary may stray from ∂S (at its midpoint), m."""
@@ -59,7 +70,7 @@ class BoundaryCurves:
         deviation: how far the chords stray from ∂S at most, m (the error bound).
     """
 
-    def __init__(self, lines: list[np.ndarray], deviation: float, shape: Shape | None = None):
+    def __init__(self, lines: list[np.ndarray], deviation: float, shape: ShapeField | None = None):
         self.deviation = float(deviation)
         self.shape = shape
         a, b = [], []
@@ -79,7 +90,7 @@ class BoundaryCurves:
         self._hint = np.zeros(0, dtype=np.int64)
 
     @classmethod
-    def of(cls, shape: Shape, tolerance: float = TOLERANCE) -> BoundaryCurves:
+    def of(cls, shape: ShapeField, tolerance: float = TOLERANCE) -> BoundaryCurves:
         """Sample `shape`'s boundary until every chord is within `tolerance` of ∂S, m."""
         lines = [np.asarray(x, dtype=float) for x in shape.boundary(400) if len(x) >= 2]
         refined, deviation = [], 0.0
@@ -118,7 +129,7 @@ def _closed(pts: np.ndarray) -> bool:
     return bool(np.hypot(*(pts[-1] - pts[0])) <= 1.5 * seg.max())
 
 
-def _refine(shape: Shape, pts: np.ndarray, tolerance: float) -> tuple[np.ndarray, float]:
+def _refine(shape: ShapeField, pts: np.ndarray, tolerance: float) -> tuple[np.ndarray, float]:
     """Split chords (at their midpoint moved onto ∂S) until each is within `tolerance`.
 
     Chords longer than MAX_CHORD are split too. Returns the points and the largest
@@ -138,14 +149,14 @@ def _refine(shape: Shape, pts: np.ndarray, tolerance: float) -> tuple[np.ndarray
     return pts, float(dev.max()) if len(dev) else 0.0
 
 
-def _chord_deviation(shape: Shape, pts: np.ndarray) -> tuple[np.ndarray, ...]:
+def _chord_deviation(shape: ShapeField, pts: np.ndarray) -> tuple[np.ndarray, ...]:
     """Per chord: its midpoint's distance to ∂S along ∇s, its length, the point on ∂S."""
     mid = 0.5 * (pts[:-1] + pts[1:])
     on = _onto_zero_set(shape, mid)
     return np.hypot(*(on - mid).T), np.hypot(*np.diff(pts, axis=0).T), on
 
 
-def _onto_zero_set(shape: Shape, pts: np.ndarray, iterations: int = 6) -> np.ndarray:
+def _onto_zero_set(shape: ShapeField, pts: np.ndarray, iterations: int = 6) -> np.ndarray:
     """Newton steps x ← x − s ∇s / ‖∇s‖² (points where ∇s vanishes stay)."""
     x = pts.copy()
     for _ in range(iterations):
