@@ -18,30 +18,38 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import warnings
 import zipfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.errors import ResultDirError, ScenarioWarning
-from swarm_pymunk.input.files import InputFileError, read_regular
+from swarm_pymunk.errors import ResultDirError
 from swarm_pymunk.results import resultdir
+from swarm_pymunk.results.storeio import load_killed, load_stored, store_records, write_store
+from swarm_pymunk.results.storeread import frame_blocks
 from swarm_pymunk.schema.scenario import Scenario
+from swarm_pymunk.version import __version__
 
 _ARRAYS = ("times", "positions", "velocities", "forces", "alive", "edges")
 """Arrays every trajectory.npz (0.1) holds (radii, masses and series_* besides)."""
-FRAME_ARRAYS = ("positions", "velocities", "forces", "alive", "headings")
-"""Per-frame (T, N, ...) fields of Result, saved as arrays of the store (empty ones are not)."""
-STATIC_ARRAYS = ("edges", "radii", "masses")
-"""Fields of Result saved whole."""
 NPZ = "trajectory.npz"
 STORE = "trajectory.zarr"
 
-__all__ = ["Result", "begin_run", "discard_run", "is_begun", "mark_ended", "mark_running"]
+_HTML_VIEW: list[Callable[[Result], str]] = []
+"""The one registered Jupyter view of a Result (`show_html_with`)."""
+
+__all__ = [
+    "Result",
+    "show_html_with",
+    "begin_run",
+    "discard_run",
+    "is_begun",
+    "mark_ended",
+    "mark_running",
+]
 
 
 @dataclass(slots=True)
@@ -94,11 +102,14 @@ class Result:
     store: Path | None = None
     directory: Path | None = field(default=None, compare=False, repr=False)
 
-    def _repr_html_(self) -> str:
-        """Jupyter's view: final figure, metrics table, the saved video (`notebook`)."""
-        from swarm_pymunk.render.notebook import result_html
+    def _repr_html_(self) -> str | None:
+        """Jupyter's view, as presented by the view `show_html_with` registered.
 
-        return result_html(self)
+        The package's face registers `render.notebook`'s (final figure, metrics table, the
+        saved video): a record never imports its presentation. None (Jupyter then shows the
+        text repr) when no view is registered.
+        """
+        return _HTML_VIEW[0](self) if _HTML_VIEW else None
 
     @property
     def n_robots(self) -> int:
@@ -122,8 +133,6 @@ class Result:
 
     def trajectory_digest(self) -> str:
         """sha256 hex of the positions' bytes (float64, C order), read a chunk at a time."""
-        from swarm_pymunk.results.storeread import frame_blocks
-
         h = hashlib.sha256()
         for _, block in frame_blocks(self.positions):
             h.update(np.ascontiguousarray(block, dtype=np.float64).tobytes())
@@ -143,7 +152,6 @@ class Result:
                 result directory.
         """
         from swarm_pymunk.input.scenario import dump_scenario
-        from swarm_pymunk.results.storeio import store_records, write_store
 
         out = Path(directory)
         root = out / STORE
@@ -179,8 +187,6 @@ class Result:
                 (one line naming the file and what to do).
             ScenarioError: the saved scenario.yaml is not a valid scenario.
         """
-        from swarm_pymunk.results.storeio import load_killed, load_stored
-
         src = Path(directory)
         manifest = resultdir.read_manifest(src)
         files = manifest.get("files")
@@ -195,6 +201,11 @@ class Result:
         return result
 
 
+def show_html_with(view: Callable[[Result], str]) -> None:
+    """Register how a Result shows itself in Jupyter (`Result._repr_html_`), replacing any."""
+    _HTML_VIEW[:] = [view]
+
+
 def _same_path(a: Path | None, b: Path) -> bool:
     if a is None:
         return False
@@ -204,22 +215,13 @@ def _same_path(a: Path | None, b: Path) -> bool:
         return False
 
 
-def read_scenario(src: Path) -> Scenario:
-    """The saved scenario.yaml of a result directory (the run's warnings silenced)."""
-    from swarm_pymunk.input.scenario import load_scenario
-
-    with warnings.catch_warnings():  # the run gave its warnings when it ran
-        warnings.simplefilter("ignore", ScenarioWarning)
-        return load_scenario(src / "scenario.yaml")
-
-
 def _load_npz(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
     """A 0.1 result directory (trajectory.npz), checked against its manifest."""
     resultdir.verify(src, manifest, ("scenario.yaml", "metrics.json", "events.json", NPZ))
     arrays = _read_arrays(src / NPZ)
     series = {k[len("series_") :]: v for k, v in arrays.items() if k.startswith("series_")}
     return cls(
-        scenario=read_scenario(src),
+        scenario=resultdir.read_scenario(src),
         times=arrays["times"],
         positions=arrays["positions"],
         velocities=arrays["velocities"],
@@ -227,10 +229,10 @@ def _load_npz(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
         alive=arrays["alive"],
         edges=arrays["edges"],
         series=series,
-        metrics=read_json(src / "metrics.json", dict),
+        metrics=resultdir.read_json(src / "metrics.json", dict),
         status=str(manifest.get("status", "completed")),
         reason=str(manifest.get("reason", "")),
-        events=read_json(src / "events.json", list),
+        events=resultdir.read_json(src / "events.json", list),
         manifest=manifest,
         radii=arrays.get("radii"),
         masses=arrays.get("masses"),
@@ -240,17 +242,6 @@ def _load_npz(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
 
 def _json(obj: Any) -> str:
     return json.dumps(obj, indent=2, sort_keys=True, default=resultdir.json_default) + "\n"
-
-
-def read_json(path: Path, kind: type) -> Any:
-    """A JSON file holding a `kind` (dict or list); ResultDirError otherwise."""
-    try:
-        value = json.loads(read_regular(path, resultdir.MAX_JSON_BYTES))
-    except (InputFileError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise ResultDirError(path, f"damaged ({exc}): run the scenario again") from None
-    if not isinstance(value, kind):
-        raise ResultDirError(path, f"damaged (expected a JSON {kind.__name__}): run it again")
-    return value
 
 
 def _read_arrays(path: Path) -> dict[str, np.ndarray]:
@@ -273,7 +264,6 @@ def mark_running(directory: str | os.PathLike[str], scenario: Scenario) -> None:
     killed before it saved is still known to be ours and replaced whole by the next.
     `resultdir.claim` must have made the directory ready.
     """
-    from swarm_pymunk import __version__
     from swarm_pymunk.input.scenario import dump_scenario
 
     out = Path(directory)

@@ -19,12 +19,14 @@ import hashlib
 import json
 import os
 import re
+import warnings
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import IO, Any
 
-from swarm_pymunk.errors import ResultDirError
+from swarm_pymunk.errors import ResultDirError, ScenarioWarning
 from swarm_pymunk.input.files import InputFileError, read_regular, regular_file_problem
+from swarm_pymunk.schema.scenario import Scenario
 
 __all__ = [
     "DATA_FILES",
@@ -363,3 +365,23 @@ def json_default(o: Any) -> Any:
     if isinstance(o, np.ndarray):
         return o.tolist()
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def read_scenario(src: Path) -> Scenario:
+    """The saved scenario.yaml of a result directory (the run's warnings silenced)."""
+    from swarm_pymunk.input.scenario import load_scenario
+
+    with warnings.catch_warnings():  # the run gave its warnings when it ran
+        warnings.simplefilter("ignore", ScenarioWarning)
+        return load_scenario(src / "scenario.yaml")
+
+
+def read_json(path: Path, kind: type) -> Any:
+    """A JSON file holding a `kind` (dict or list); ResultDirError otherwise."""
+    try:
+        value = json.loads(read_regular(path, MAX_JSON_BYTES))
+    except (InputFileError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ResultDirError(path, f"damaged ({exc}): run the scenario again") from None
+    if not isinstance(value, kind):
+        raise ResultDirError(path, f"damaged (expected a JSON {kind.__name__}): run it again")
+    return value

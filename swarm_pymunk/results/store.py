@@ -31,7 +31,6 @@ reading as the fill value).
 from __future__ import annotations
 
 import fcntl
-import hashlib
 import json
 import os
 import queue
@@ -43,6 +42,16 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from swarm_pymunk.results.storeformat import (
+    COMPRESSOR,
+    LEDGER,
+    STORE,
+    chunk_key,
+    codec,
+    digest,
+    ledger_of,
+)
 
 __all__ = [
     "CHUNK_BYTES",
@@ -56,20 +65,8 @@ __all__ = [
     "is_store",
 ]
 
-STORE = "trajectory.zarr"
-LEDGER = "trajectory.chunks.jsonl"
-"""The store's ledger, beside it in the result directory (the store stays plain Zarr)."""
-
-
-def ledger_of(root: Path) -> Path:
-    """The ledger of the store at `root`."""
-    return root.parent / LEDGER
-
-
 FORMAT = 1
 """Version of this layout (the `.zattrs` key `swarm_pymunk.format`)."""
-COMPRESSOR = {"id": "blosc", "cname": "lz4", "clevel": 5, "shuffle": 1, "blocksize": 0}
-"""Blosc lz4 with byte shuffle: > 2 GB/s each way here, positions to ~80 % (measured)."""
 CHUNK_BYTES = 4 * 2**20
 """Target size of one chunk of the widest per-frame array (positions), bytes."""
 MAX_CHUNK_FRAMES = 1024
@@ -124,24 +121,6 @@ def zarray(shape: tuple[int, ...], chunks: tuple[int, ...], dtype: str, fill: An
         "filters": None,
         "dimension_separator": ".",
     }
-
-
-def chunk_key(c: int, ndim: int) -> str:
-    """The file name of chunk c along the frame axis ('3', '3.0', '3.0.0')."""
-    return ".".join([str(c)] + ["0"] * (ndim - 1))
-
-
-def codec() -> Any:
-    """The numcodecs Blosc codec of COMPRESSOR."""
-    from numcodecs import Blosc
-
-    c = COMPRESSOR
-    return Blosc(cname=c["cname"], clevel=c["clevel"], shuffle=c["shuffle"])
-
-
-def digest(data: bytes) -> str:
-    """sha256 hex digest of `data`."""
-    return hashlib.sha256(data).hexdigest()
 
 
 def put(path: Path, data: bytes) -> list[Any]:

@@ -10,8 +10,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol, TypeVar
 
 import numpy as np
 
@@ -27,13 +28,38 @@ from swarm_pymunk.results.store import (
 )
 from swarm_pymunk.results.storeread import StoreReader
 
-if TYPE_CHECKING:
-    from swarm_pymunk.results.result import Result
-
-__all__ = ["load_killed", "load_stored", "open_writer", "store_records", "write_store"]
+__all__ = [
+    "FRAME_ARRAYS",
+    "Recorded",
+    "load_killed",
+    "load_stored",
+    "open_writer",
+    "store_records",
+    "write_store",
+]
 
 _AGAIN = "run the scenario again (swarm-pymunk run ... --out DIR)"
 _DIMS = {1: ("robot",), 2: ("robot", "xy")}
+
+FRAME_ARRAYS = ("positions", "velocities", "forces", "alive", "headings")
+"""Per-frame (T, N, ...) fields of Result, saved as arrays of the store (empty ones are not)."""
+
+R = TypeVar("R")
+
+
+class Recorded(Protocol):
+    """What the store writes of a Result (`results.result.Result` is one).
+
+    A protocol, and Results are built through the class the caller gives, so that `result`
+    imports this module and not the reverse. Besides these, the per-frame arrays named in
+    FRAME_ARRAYS are read as attributes.
+    """
+
+    times: np.ndarray
+    series: Mapping[str, np.ndarray]
+    edges: np.ndarray
+    radii: np.ndarray | None
+    masses: np.ndarray | None
 
 
 def open_writer(
@@ -54,10 +80,8 @@ def open_writer(
     )
 
 
-def _specs(result: Result) -> tuple[list[ArraySpec], dict[str, Any], list[str]]:
+def _specs(result: Recorded) -> tuple[list[ArraySpec], dict[str, Any], list[str]]:
     """The store layout of a Result's arrays: specs, the arrays by name, series names."""
-    from swarm_pymunk.results.result import FRAME_ARRAYS
-
     t = len(result.times)
     arrays: dict[str, Any] = {"times": np.asarray(result.times, dtype=np.float64)}
     specs = [ArraySpec("times", "<f8", (), ())]
@@ -91,7 +115,7 @@ class _SeriesTable:
         return np.stack([np.asarray(c[key], dtype=np.float64) for c in self.columns], axis=1)
 
 
-def write_store(root: Path, result: Result, *, bound_to: str) -> None:
+def write_store(root: Path, result: Recorded, *, bound_to: str) -> None:
     """Write a Result's trajectory as a finished store at `root` (an earlier one replaced)."""
     specs, arrays, names = _specs(result)
     static = {k: getattr(result, k) for k in ("edges", "radii", "masses")}
@@ -162,16 +186,14 @@ def _reader(src: Path, manifest: dict[str, Any]) -> StoreReader:
 
 
 def _build(
-    cls: type[Result], src: Path, reader: StoreReader, manifest: dict[str, Any], **extra: Any
-) -> Result:
-    """A lazy Result over a store's arrays."""
-    from swarm_pymunk.results.result import read_scenario
-
+    cls: Callable[..., R], src: Path, reader: StoreReader, manifest: dict[str, Any], **extra: Any
+) -> R:
+    """A lazy Result (made by `cls`) over a store's arrays."""
     n = int(reader.arrays["alive"]["row"][0]) if "alive" in reader.arrays else 0
     empty = np.zeros((0, n, 2), dtype=np.float32)
     get = {name: reader.frames_of(name) for name in reader.arrays}
     return cls(
-        scenario=read_scenario(src),
+        scenario=resultdir.read_scenario(src),
         times=np.asarray(get.pop("times")),
         positions=get["positions"],
         velocities=get.get("velocities", empty),
@@ -193,24 +215,22 @@ def _static(reader: StoreReader, name: str, default: np.ndarray) -> np.ndarray:
     return default if got is None else got
 
 
-def load_stored(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
-    """A saved directory's Result (the other data files already verified)."""
-    from swarm_pymunk.results.result import read_json
-
+def load_stored(cls: Callable[..., R], src: Path, manifest: dict[str, Any]) -> R:
+    """A saved directory's Result, made by `cls` (the other data files already verified)."""
     reader = _reader(src, manifest)
     return _build(
         cls,
         src,
         reader,
         manifest,
-        metrics=read_json(src / "metrics.json", dict),
+        metrics=resultdir.read_json(src / "metrics.json", dict),
         status=str(manifest.get("status", "completed")),
         reason=str(manifest.get("reason", "")),
-        events=read_json(src / "events.json", list),
+        events=resultdir.read_json(src / "events.json", list),
     )
 
 
-def load_killed(cls: type[Result], src: Path, manifest: dict[str, Any]) -> Result:
+def load_killed(cls: Callable[..., R], src: Path, manifest: dict[str, Any]) -> R:
     """The frames a run killed before it saved kept (status 'interrupted'), or a refusal."""
     again = _AGAIN
     root = src / STORE

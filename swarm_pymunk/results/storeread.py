@@ -25,7 +25,7 @@ import numpy as np
 
 from swarm_pymunk.errors import ResultDirError
 from swarm_pymunk.input.files import InputFileError, read_regular
-from swarm_pymunk.results.store import LEDGER, chunk_key, codec, digest, ledger_of
+from swarm_pymunk.results.storeformat import LEDGER, chunk_key, codec, digest, ledger_of
 
 __all__ = [
     "FrameArray",

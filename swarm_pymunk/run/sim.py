@@ -477,8 +477,8 @@ def _manifest(scenario: Scenario, wall: float, setup: float | None = None) -> di
     """The run's provenance; `setup`: seconds of draws, checks and wiring before the first step."""
     import datetime
 
-    from swarm_pymunk import __version__
     from swarm_pymunk.engine.world import engine_versions
+    from swarm_pymunk.version import __version__
 
     return {
         "package": "swarm_pymunk",
