@@ -5,10 +5,12 @@
 
 `design` chooses the factors and their ladders, `study` runs the three stages on the sweep
 machinery (resumable, local processes or Dask), `analysis` defines the breaking point and
-the interaction, `text` writes the findings, `page` and `figures` the page.
+the interaction, `text` writes the findings, `page` and `figures` the page, and `records`
+holds what the study found.
 """
 
 from swarm_pymunk.atlas.design import Factor, Plan, factors_for, plan_for
-from swarm_pymunk.atlas.study import AtlasResult, default_out, run_atlas
+from swarm_pymunk.atlas.records import AtlasResult
+from swarm_pymunk.atlas.study import default_out, run_atlas
 
 __all__ = ["AtlasResult", "Factor", "Plan", "default_out", "factors_for", "plan_for", "run_atlas"]

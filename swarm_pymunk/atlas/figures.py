@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from swarm_pymunk.atlas.study import AtlasResult, FactorResult, Grid
+    from swarm_pymunk.atlas.records import AtlasResult, FactorResult, Grid
 
 __all__ = ["factor_panel", "figure_page", "heatmap", "png_bytes"]
 

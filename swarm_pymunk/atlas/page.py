@@ -12,7 +12,7 @@ from swarm_pymunk.atlas.figures import factor_panel, figure_page, heatmap, png_b
 from swarm_pymunk.atlas.text import short
 
 if TYPE_CHECKING:
-    from swarm_pymunk.atlas.study import AtlasResult, FactorResult
+    from swarm_pymunk.atlas.records import AtlasResult, FactorResult
 
 __all__ = ["write_page"]
 

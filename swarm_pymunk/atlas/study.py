@@ -13,88 +13,26 @@ from __future__ import annotations
 import json
 import os
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from swarm_pymunk.atlas.analysis import Break, Level, breaking_points, interaction, level_stats
+from swarm_pymunk.atlas.analysis import breaking_points, interaction, level_stats
 from swarm_pymunk.atlas.design import Factor, Plan, edge_level, factors_for, plan_for
+from swarm_pymunk.atlas.page import write_page
+from swarm_pymunk.atlas.records import AtlasResult, FactorResult, Grid, Pair
+from swarm_pymunk.atlas.text import findings
 from swarm_pymunk.input.scenario import load_scenario
+from swarm_pymunk.sweep.dispatch import Progress, execute_runs
 from swarm_pymunk.sweep.effects import describe, factor_effect
 from swarm_pymunk.sweep.expand import RunSpec, expand
-from swarm_pymunk.sweep.runner import Progress, _check_runs_memory, _render_one, execute_runs
+from swarm_pymunk.sweep.runner import check_runs_memory, render_run_video
 from swarm_pymunk.sweep.spec import Threshold, load_sweep
 from swarm_pymunk.sweep.store import STORE_NAME, Store
 from swarm_pymunk.sweep.summary import pick_best_worst
 from swarm_pymunk.sweep.table import write_tables
 from swarm_pymunk.sweep.worker import RunOptions
 
-__all__ = ["AtlasResult", "FactorResult", "Grid", "Pair", "default_out", "run_atlas"]
-
-
-@dataclass(frozen=True, slots=True)
-class FactorResult:
-    """A factor's ladder of outcomes (stage 1)."""
-
-    factor: Factor
-    levels: list[Level]
-    breaks: list[Break]
-    no_effect: str | None
-
-    @property
-    def failing(self) -> list[Level]:
-        """Levels below 50 % success."""
-        return [lv for lv in self.levels if lv.rate < 0.5]
-
-
-@dataclass(frozen=True, slots=True)
-class Pair:
-    """Stage 2: two factors at their edges, and how much more they fail together."""
-
-    a: Factor
-    b: Factor
-    edge_a: Any
-    edge_b: Any
-    rate_both: float
-    interaction: float
-    margin: float
-
-
-@dataclass(frozen=True, slots=True)
-class Grid:
-    """Stage 3: success rate over a × b (rates[j][i]: b level j, a level i)."""
-
-    a: Factor
-    b: Factor
-    rates: list[list[float]]
-
-
-@dataclass(slots=True)
-class AtlasResult:
-    """What the atlas found and wrote."""
-
-    scenario: str
-    out: Path
-    quick: bool
-    plan: Plan
-    factors: list[FactorResult] = field(default_factory=list)
-    pairs: list[Pair] = field(default_factory=list)
-    grids: list[Grid] = field(default_factory=list)
-    findings: list[str] = field(default_factory=list)
-    best: dict[str, Any] | None = None
-    worst: dict[str, Any] | None = None
-    videos: dict[str, str] = field(default_factory=dict)
-    total: int = 0
-    ran: int = 0
-    resumed: int = 0
-    wall_time: float = 0.0
-    html: Path | None = None
-    png: Path | None = None
-    tolerance: float = 0.1
-
-    def _repr_html_(self) -> str:
-        """Jupyter's view: the atlas page (its images are embedded)."""
-        return self.html.read_text(encoding="utf-8") if self.html else "<p>(no page yet)</p>"
+__all__ = ["default_out", "run_atlas"]
 
 
 def default_out(scenario_path: str | os.PathLike[str]) -> Path:
@@ -135,7 +73,7 @@ class _Runs:
         e = self.execute
         local = e["scheduler"] in (None, "local")
         parallel = max(1, min(e["parallel"], len(runs)))
-        _check_runs_memory(runs, parallel, e["memory_limit"], local)
+        check_runs_memory(runs, parallel, e["memory_limit"], local)
         options = RunOptions(success={k: Threshold(**v) for k, v in self.plan.success.items()})
         ran, resumed = execute_runs(
             runs,
@@ -225,15 +163,11 @@ def run_atlas(  # long: the three stages in order, each a few lines
         if videos:
             for row in (result.best, result.worst):
                 if row is not None:
-                    result.videos[row["run_id"]] = _render_one(
+                    result.videos[row["run_id"]] = render_run_video(
                         out_dir, row, runs.specs[row["run_id"]]
                     )
-    from swarm_pymunk.atlas.text import findings
-
     result.findings = findings(result)
     result.wall_time = time.perf_counter() - t0
-    from swarm_pymunk.atlas.page import write_page
-
     write_page(result)
     return result
 

@@ -15,7 +15,7 @@ from swarm_pymunk.atlas.analysis import Level, breaking_points
 
 if TYPE_CHECKING:
     from swarm_pymunk.atlas.design import Factor
-    from swarm_pymunk.atlas.study import AtlasResult, FactorResult, Grid
+    from swarm_pymunk.atlas.records import AtlasResult, FactorResult, Grid
 
 __all__ = ["factor_sentence", "findings", "grid_sentence", "short"]
 
