@@ -72,7 +72,7 @@ class RunSpec:
 
 
 def _version() -> str:
-    from swarm_pymunk import __version__
+    from swarm_pymunk.version import __version__
 
     return __version__
 

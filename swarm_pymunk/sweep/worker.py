@@ -80,7 +80,7 @@ def run_one(runspec: RunSpec, options: RunOptions | None = None) -> dict[str, An
         (store-only) traceback, warnings, version, and fingerprint (sha256 of the recorded
         positions: equal for runs that are copies).
     """
-    from swarm_pymunk import __version__
+    from swarm_pymunk.version import __version__
 
     options = options or RunOptions()
     t0 = time.perf_counter()
