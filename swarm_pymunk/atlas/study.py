@@ -25,8 +25,9 @@ from swarm_pymunk.input.scenario import load_scenario
 from swarm_pymunk.sweep.dispatch import Progress, execute_runs
 from swarm_pymunk.sweep.effects import describe, factor_effect
 from swarm_pymunk.sweep.expand import RunSpec, expand
+from swarm_pymunk.sweep.load import load_sweep
 from swarm_pymunk.sweep.runner import check_runs_memory, render_run_video
-from swarm_pymunk.sweep.spec import Threshold, load_sweep
+from swarm_pymunk.sweep.spec import Threshold
 from swarm_pymunk.sweep.store import STORE_NAME, Store
 from swarm_pymunk.sweep.summary import pick_best_worst
 from swarm_pymunk.sweep.table import write_tables

@@ -11,8 +11,9 @@ from swarm_pymunk.render.notebook import load_table
 from swarm_pymunk.sweep.dispatch import Progress, execute_runs
 from swarm_pymunk.sweep.executors import SweepRuntimeError
 from swarm_pymunk.sweep.expand import RunSpec, SweepWarning, expand, run_id_of
+from swarm_pymunk.sweep.load import load_sweep
 from swarm_pymunk.sweep.runner import SweepSummary, default_out, run_sweep, sigterm_as_interrupt
-from swarm_pymunk.sweep.spec import SweepError, SweepSpec, load_sweep
+from swarm_pymunk.sweep.spec import SweepError, SweepSpec
 from swarm_pymunk.sweep.store import Store, StoreError
 from swarm_pymunk.sweep.worker import RunOptions, is_success, run_one
 

@@ -20,7 +20,8 @@ from swarm_pymunk.input.budget import run_estimate
 from swarm_pymunk.input.scenario import ScenarioError, dump_scenario, load_scenario
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.schema.walk import alternatives, dict_values, list_items, models_in
-from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample, SweepSpec, load_sweep
+from swarm_pymunk.sweep.load import load_sweep
+from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample, SweepSpec
 
 __all__ = [
     "SUBSTEPS_KEY",

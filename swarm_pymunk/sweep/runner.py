@@ -23,7 +23,8 @@ from swarm_pymunk.run.interrupts import sigterm_as_interrupt
 from swarm_pymunk.sweep.dispatch import Progress, Task, execute_runs
 from swarm_pymunk.sweep.executors import SweepRuntimeError
 from swarm_pymunk.sweep.expand import RunSpec, count_runs, expand
-from swarm_pymunk.sweep.spec import SweepSpec, load_sweep
+from swarm_pymunk.sweep.load import load_sweep
+from swarm_pymunk.sweep.spec import SweepSpec
 from swarm_pymunk.sweep.store import STORE_NAME, Store
 from swarm_pymunk.sweep.summary import pick_best_worst, write_summary
 from swarm_pymunk.sweep.table import write_tables

@@ -21,17 +21,14 @@ Every block is a frozen pydantic model with unknown keys rejected; errors are on
 from __future__ import annotations
 
 import math
-import os
-from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
+from pydantic import Field, PrivateAttr, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from swarm_pymunk.errors import did_you_mean
-from swarm_pymunk.input.scenario import ScenarioError, error_key_path
-from swarm_pymunk.input.yamlio import line_of, read_yaml_file
+from swarm_pymunk.input.scenario import ScenarioError
 from swarm_pymunk.results.metrics import FINAL_METRICS
 from swarm_pymunk.schema.common import (
     FiniteFloat,
@@ -40,7 +37,6 @@ from swarm_pymunk.schema.common import (
     PositiveFloat,
     PositiveInt,
 )
-from swarm_pymunk.schema.walk import alternatives, dict_values, models_in
 
 __all__ = [
     "EXTRA_METRICS",
@@ -51,7 +47,6 @@ __all__ = [
     "SweepError",
     "SweepSpec",
     "Threshold",
-    "load_sweep",
 ]
 
 
@@ -196,7 +191,7 @@ class SweepSpec(Model):
 
     def error(self, path: str, message: str) -> SweepError:
         """A SweepError at `path` (dotted, e.g. `parameters.robots.mass`) with its file line."""
-        return SweepError(path, message, _line_of_dotted(self._lines, path), self._source)
+        return SweepError(path, message, line_of_dotted(self._lines, path), self._source)
 
     @field_validator("parameters", mode="before")
     @classmethod
@@ -313,60 +308,7 @@ def _check_parameter(key: str, values: Any) -> None:
 # ---------------------------------------------------------------- loading
 
 
-def load_sweep(
-    path_or_dict: str | os.PathLike[str] | dict[str, Any] | SweepSpec,
-    *,
-    base_dir: str | os.PathLike[str] | None = None,
-) -> SweepSpec:
-    """Read and validate a sweep file; `base` becomes an absolute path.
-
-    Args:
-        path_or_dict: a YAML file, or its contents as a dict.
-        base_dir: directory a relative `base` resolves against (default: the sweep file's
-            directory, or the working directory for a dict).
-
-    Raises:
-        SweepError (a ScenarioError): one line naming the key path and the file's line.
-    """
-    if isinstance(path_or_dict, SweepSpec):
-        return path_or_dict
-    lines: dict[tuple[Any, ...], int] = {}
-    source = ""
-    if isinstance(path_or_dict, dict):
-        data: Any = dict(path_or_dict)
-        root = Path(base_dir) if base_dir is not None else Path.cwd()
-    else:
-        p = Path(path_or_dict)
-        source = str(p)
-        try:  # the same reader as scenario files (size, file type, aliases, duplicate keys)
-            data, lines = read_yaml_file(p, empty="expected a mapping with 'base'")
-        except ScenarioError as exc:  # a sweep's error
-            raise SweepError(exc.path, exc.message, exc.line, exc.source) from None
-        root = Path(base_dir) if base_dir is not None else p.resolve().parent
-    if not isinstance(data, dict):
-        raise SweepError(
-            "", f"expected a mapping at the top level, got {type(data).__name__}", 1, source
-        )
-    for key in data:
-        if key not in SweepSpec.model_fields:
-            hint = did_you_mean(key, SweepSpec.model_fields)
-            if key in ("robots", "shape", "control", "physics") and "parameters" not in data:
-                hint = (
-                    "; this is a scenario file: run it with 'swarm-pymunk run', study its "
-                    "robustness with 'swarm-pymunk atlas', or sweep it from a sweep file's base:"
-                )
-            raise SweepError(str(key), f"unknown key{hint}", lines.get((key,)), source)
-    if isinstance(data.get("base"), str) and not os.path.isabs(data["base"]):
-        data["base"] = str((root / data["base"]).resolve())
-    try:
-        spec = SweepSpec.model_validate(data)
-    except ValidationError as exc:
-        raise _convert(exc, data, lines, source) from None
-    spec._lines, spec._source = lines, source
-    return spec
-
-
-def _line_of_dotted(lines: dict[tuple[Any, ...], int], dotted: str) -> int | None:
+def line_of_dotted(lines: dict[tuple[Any, ...], int], dotted: str) -> int | None:
     """The line of the YAML key path whose dotted form is the longest prefix of `dotted`.
 
     Swept scenario keys are single YAML keys with dots in them, so the path
@@ -379,40 +321,3 @@ def _line_of_dotted(lines: dict[tuple[Any, ...], int], dotted: str) -> int | Non
         if n is not None:
             return n
     return None
-
-
-def _nested_fields(path: list[Any]) -> list[str]:
-    """Valid keys of the block holding the last key of `path` (for did-you-mean hints)."""
-    alts: list[Any] = [SweepSpec]
-    for part in path[:-1]:
-        models = models_in(alts)
-        if models and part in models[0].model_fields:
-            alts = alternatives(models[0].model_fields[part].annotation)
-        else:
-            alts = dict_values(alts)
-    return sorted({f for m in models_in(alts) for f in m.model_fields})
-
-
-def _convert(
-    exc: ValidationError, data: Any, lines: dict[tuple[Any, ...], int], source: str
-) -> SweepError:
-    """The first pydantic error as a one-line SweepError with the real key path."""
-    err = exc.errors()[0]
-    path = error_key_path(err, data)
-    ctx = err.get("ctx") or {}
-    if err["type"] == "sweep":
-        message = str(ctx.get("message", err["msg"]))
-        sub = str(ctx.get("path", ""))
-        dotted = ".".join([str(p) for p in path] + ([sub] if sub else []))
-        return SweepError(dotted, message, _line_of_dotted(lines, dotted), source)
-    if err["type"] == "missing":
-        message = "required key is missing"
-    elif err["type"] == "extra_forbidden":
-        message = "unknown key" + (did_you_mean(path[-1], _nested_fields(path)) if path else "")
-    else:
-        msg = err["msg"]
-        message = (msg[0].lower() + msg[1:]).replace("input should be", "expected")
-        if "input" in err:
-            text = repr(err["input"])
-            message += f", got {text if len(text) <= 60 else text[:57] + '...'}"
-    return SweepError(".".join(map(str, path)), message, line_of(lines, tuple(path)), source)
