@@ -6,7 +6,7 @@ import numpy as np
 
 from swarm_pymunk.render.glyphs import atlas
 from swarm_pymunk.render.raster import Canvas
-from swarm_pymunk.render.view import exact_view, fit_view
+from swarm_pymunk.render.view import exact_view, pad_box
 
 
 def _ink(canvas: Canvas) -> float:
@@ -102,7 +102,7 @@ def test_views_keep_aspect_and_map_y_up():
         [0.0, 0.0],
         [200.0, 100.0],
     ]
-    f = fit_view((0.0, 0.0, 10.0, 10.0), 100, 100, margin=0.1)
+    f = exact_view(pad_box((0.0, 0.0, 10.0, 10.0), margin=0.1), 100, 100)
     assert f.box == (-1.0, -1.0, 11.0, 11.0)
 
 

@@ -9,7 +9,7 @@ from scipy.interpolate import RBFInterpolator
 
 from swarm_pymunk.schema.shapes import ShapeSpec
 from swarm_pymunk.shapes.general import AUTO_GRID_MIN_POINTS, build_general
-from swarm_pymunk.shapes.tps import GridField, SingularSystemError, fit_tps, tps_kernel
+from swarm_pymunk.shapes.tps import GridField, SingularSystemError, fit_tps
 
 SPEC = TypeAdapter(ShapeSpec)
 
@@ -64,9 +64,7 @@ def test_gradient_matches_finite_differences(data):
     np.testing.assert_allclose(g, fd, rtol=1e-5, atol=1e-5 * np.max(np.abs(fd)) + 1e-9)
 
 
-def test_kernel_values_and_gradient_at_a_centre():
-    r = np.array([0.0, 1.0, np.e, 0.5])
-    np.testing.assert_allclose(tps_kernel(r), [0.0, 0.0, np.e**2, 0.25 * np.log(0.5)])
+def test_gradient_at_a_centre():
     rng = np.random.default_rng(3)
     pts = rng.uniform(0, 10, (12, 2))
     field = fit_tps(pts, rng.normal(size=12))

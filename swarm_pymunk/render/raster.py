@@ -310,18 +310,6 @@ class Canvas:
 # ---------------------------------------------------------------- overlays
 
 
-def fill_rect(
-    canvas: Canvas, x0: int, y0: int, x1: int, y1: int, colour: tuple, alpha: float = 1.0
-) -> None:
-    """Blend a solid rectangle [x0, x1) × [y0, y1) (pixel indices, clipped) over `canvas`."""
-    x0, x1 = max(x0, 0), min(x1, canvas.width)
-    y0, y1 = max(y0, 0), min(y1, canvas.height)
-    if x1 <= x0 or y1 <= y0:
-        return
-    region = canvas.rgbx.view(np.uint32)[y0:y1, x0:x1, 0]
-    region[...] = blend_packed(region, pack_rgb(colour), np.float32(alpha))
-
-
 def blend_mask(canvas: Canvas, mask: np.ndarray, x: int, y: int, colour: tuple) -> None:
     """Blend `colour` through an alpha mask (h, w) in 0..1 with its corner at pixel (x, y)."""
     h, w = mask.shape

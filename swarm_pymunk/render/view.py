@@ -86,11 +86,6 @@ def pad_box(box: Box, margin: float = 0.04) -> Box:
     return (x0 - pad, y0 - pad, x1 + pad, y1 + pad)
 
 
-def fit_view(box: Box, width: int, height: int, margin: float = 0.04, top: int = 0) -> View:
-    """Fit `box` into the plot area with a margin of `margin` × its larger side all round."""
-    return exact_view(pad_box(box, margin), width, height, top)
-
-
 def union(boxes: list[Box]) -> Box:
     """The smallest box containing all `boxes`."""
     arr = np.asarray(boxes, dtype=float)

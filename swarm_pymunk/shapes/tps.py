@@ -99,14 +99,6 @@ class TpsField:
         return s, g
 
 
-def tps_kernel(r: np.ndarray) -> np.ndarray:
-    """h(r) = r² log r, with h(0) = 0; r in any length unit, same shape out."""
-    r = np.asarray(r, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        out = r * r * np.log(r)
-    return np.where(r > 0, out, 0.0)
-
-
 def fit_tps(points: np.ndarray, values: np.ndarray, duplicate_tol: float = 1e-9) -> TpsField:
     """Solve for the TPS through `values` (m,) at `points` (m, 2), metres.
 
