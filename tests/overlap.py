@@ -1,4 +1,10 @@
-"""How deep bodies overlap: the metric `max_penetration` (DESIGN.md §6), from positions alone.
+"""The independent check of the metric `max_penetration`: how deep bodies overlap, from
+positions alone.
+
+A run measures `max_penetration` from Chipmunk's own contacts after every step
+(`swarm_pymunk.run.loop`); this recomputes it from the recorded positions and the
+geometry, so that tests/test_penetration.py can hold the two against each other and
+against hand cases. It is not part of the package.
 
 Robot–robot: r_i + r_j − ‖q_i − q_j‖ over the pairs closer than 2 r_max (a KD-tree);
 robot–surface: r_i − d_ik with d the signed centre-to-surface distance of

@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
+from overlap import deepest_overlap, max_penetration
 
 from swarm_pymunk import load_scenario
 from swarm_pymunk.engine.world import World
 from swarm_pymunk.laws.obstacles import Surfaces
-from swarm_pymunk.results.penetration import deepest_overlap, max_penetration
 
 NAN = float("nan")
 
