@@ -23,6 +23,7 @@ only shrink. The integrator empties them after merging.
 from __future__ import annotations
 
 import ast
+from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
@@ -166,11 +167,14 @@ def module_file(modules: dict[str, ast.Module], dotted: str) -> str | None:
     return None
 
 
+@dataclass(frozen=True)
 class Import:
     """One imported name: `module` (absolute, dotted), `name` (None for `import m`), line."""
 
-    def __init__(self, module: str, name: str | None, line: int, alias: str | None):
-        self.module, self.name, self.line, self.alias = module, name, line, alias
+    module: str
+    name: str | None
+    line: int
+    alias: str | None
 
 
 def imports(modules: dict[str, ast.Module], rel: str) -> list[Import]:
@@ -214,12 +218,10 @@ def graph(modules: dict[str, ast.Module]) -> dict[str, set[str]]:
     }
 
 
-def reaches_library(modules: dict[str, ast.Module], rel: str, library: str) -> bool:
+def imports_library(modules: dict[str, ast.Module], rel: str, library: str) -> bool:
+    """True when `rel` itself imports `library` (or a submodule of it), at any depth."""
     return any(
-        i.module == library
-        or i.module.startswith(library + ".")
-        or (i.module == "" and i.name == library)
-        for i in imports(modules, rel)
+        i.module == library or i.module.startswith(library + ".") for i in imports(modules, rel)
     )
 
 
@@ -228,12 +230,18 @@ def reaches_library(modules: dict[str, ast.Module], rel: str, library: str) -> b
 
 
 def cycles(modules: dict[str, ast.Module]) -> dict[frozenset[str], str]:
-    """Each import cycle: its modules -> one shortest chain through them, 'a -> b -> a'."""
+    """Each import cycle: its modules -> one shortest chain through them, 'a -> b -> a'
+    (followed by the others when more modules import each other round about)."""
     edges = graph(modules)
     found = {}
     for component in _strongly_connected(edges):
         if len(component) > 1:
-            found[frozenset(component)] = " -> ".join(_shortest_cycle(edges, component))
+            chain = _shortest_cycle(edges, component)
+            text = " -> ".join(chain)
+            rest = sorted(component - set(chain))
+            if rest:
+                text += f" (and {len(rest)} more modules in the same cycle: {', '.join(rest)})"
+            found[frozenset(component)] = text
     return found
 
 
@@ -301,7 +309,7 @@ def forbidden(modules: dict[str, ast.Module]) -> dict[str, str]:
         if rel in INPUT_READERS:
             continue
         for library in HEAVY:
-            if reaches_library(modules, rel, library):
+            if imports_library(modules, rel, library):
                 out.setdefault(rel, f"imports {library}")
     return out
 
@@ -536,7 +544,7 @@ def test_no_private_name_crosses_packages():
 
 def test_only_the_engine_imports_pymunk():
     modules = the_package()
-    importers = sorted(f for f in modules if reaches_library(modules, f, "pymunk"))
+    importers = sorted(f for f in modules if imports_library(modules, f, "pymunk"))
     outside = [f for f in importers if not f.startswith("engine/")]
     assert importers and not outside, f"only engine/ may import pymunk, not {outside}"
 
@@ -643,6 +651,12 @@ def test_the_purity_rule_sees_through_other_modules():
     assert records_reaching_presentation(planted) == {
         "results/rec.py": "results/rec.py -> render/r.py"
     }
+
+
+def test_an_allowlist_entry_that_no_longer_violates_fails():
+    with pytest.raises(AssertionError, match=r"remove \['a/x.py'\] from TEMPORARY_LONG"):
+        _against_allowlist({}, {"a/x.py"}, "long modules", "TEMPORARY_LONG")
+    _against_allowlist({"a/x.py": "a/x.py: 401 lines"}, {"a/x.py"}, "long", "TEMPORARY_LONG")
 
 
 def test_the_length_rule_itself_sees_a_long_function_and_its_reason():
