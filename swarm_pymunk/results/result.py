@@ -103,7 +103,7 @@ class Result:
     directory: Path | None = field(default=None, compare=False, repr=False)
 
     def _repr_html_(self) -> str | None:
-        """Jupyter's view, as presented by the view `show_html_with` registered.
+        """Jupyter's view: the one registered with `show_html_with`.
 
         The package's face registers `render.notebook`'s (final figure, metrics table, the
         saved video): a record never imports its presentation. None (Jupyter then shows the
