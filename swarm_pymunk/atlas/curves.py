@@ -19,7 +19,7 @@ from swarm_pymunk.atlas.points import DURATION_FACTOR, BreakingPoint
 from swarm_pymunk.atlas.refine import side_rates
 
 if TYPE_CHECKING:
-    from swarm_pymunk.atlas.study import AtlasResult
+    from swarm_pymunk.atlas.records import AtlasResult
 
 __all__ = ["point_panel", "points_html"]
 
@@ -78,8 +78,7 @@ def _row(p: BreakingPoint) -> str:
 
 def points_html(result: AtlasResult) -> str:
     """The section: table, then one figure per factor (images as data URIs)."""
-    from swarm_pymunk.atlas.figures import png_bytes
-    from swarm_pymunk.atlas.page import _img
+    from swarm_pymunk.atlas.figures import img_tag, png_bytes
 
     if not result.points:
         return "<p>No breaking point inside the ladders: nothing refined.</p>"
@@ -108,7 +107,9 @@ def points_html(result: AtlasResult) -> str:
                 point_panel(fig.add_subplot(gs[k // cols, k % cols]), p)
             fig.suptitle(f"{mine[0].factor.label} ({mine[0].factor.name})", fontsize=10)
 
-        figs.append(_img(png_bytes(draw, 3.3 * cols, 2.6 * rows + 0.4), f"{name} breaking points"))
+        figs.append(
+            img_tag(png_bytes(draw, 3.3 * cols, 2.6 * rows + 0.4), f"{name} breaking points")
+        )
     note = (
         "<p class='note'>Dots: success fraction of the runs at each tried value (the number: "
         "runs); blue: the fitted logistic curve; red: estimate and 95 % interval (profile "

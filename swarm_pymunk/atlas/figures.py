@@ -8,6 +8,8 @@ the nominal level's tick in bold. Levels are evenly spaced (ladders span decades
 
 from __future__ import annotations
 
+import base64
+import html
 import io
 import math
 import textwrap
@@ -17,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 if TYPE_CHECKING:
-    from swarm_pymunk.atlas.study import AtlasResult, FactorResult, Grid
+    from swarm_pymunk.atlas.records import AtlasResult, FactorResult, Grid
 
 __all__ = ["factor_panel", "figure_page", "heatmap", "png_bytes"]
 
@@ -186,3 +188,9 @@ def png_bytes(draw: Any, width: float, height: float, dpi: int = 100) -> bytes:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     return buf.getvalue()
+
+
+def img_tag(data: bytes, alt: str) -> str:
+    """An HTML <img> holding PNG `data` inline (base64), with `alt` text."""
+    b64 = base64.b64encode(data).decode()
+    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{b64}">'

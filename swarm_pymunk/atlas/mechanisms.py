@@ -25,8 +25,7 @@ import numpy as np
 from swarm_pymunk.atlas.points import BreakingPoint, Settings, find_points
 
 if TYPE_CHECKING:
-    from swarm_pymunk.atlas.stage import _Cells
-    from swarm_pymunk.atlas.study import AtlasResult, _Runs
+    from swarm_pymunk.atlas.records import AtlasResult, Cells, Runs
     from swarm_pymunk.schema.scenario import Scenario
 
 __all__ = ["dead_band", "explanation_checks"]
@@ -61,7 +60,7 @@ def _point(points: list[BreakingPoint], mode: str) -> dict[str, Any] | None:
 
 
 def _friction(
-    runs: _Runs, scenario: Scenario, result: AtlasResult, settings: Settings, cells: _Cells
+    runs: Runs, scenario: Scenario, result: AtlasResult, settings: Settings, cells: Cells
 ) -> dict[str, Any] | None:
     fr = next((fr for fr in result.factors if fr.factor.name == "ground_friction"), None)
     if fr is None:
@@ -94,7 +93,7 @@ def _friction(
     return check
 
 
-def _delta(scenario: Scenario, result: AtlasResult, runs: _Runs) -> dict[str, Any] | None:
+def _delta(scenario: Scenario, result: AtlasResult, runs: Runs) -> dict[str, Any] | None:
     fr = next((fr for fr in result.factors if fr.factor.name == "delta"), None)
     if fr is None:
         return None
@@ -116,7 +115,7 @@ def _delta(scenario: Scenario, result: AtlasResult, runs: _Runs) -> dict[str, An
 
 
 def explanation_checks(
-    runs: _Runs, scenario: Scenario, result: AtlasResult, settings: Settings, cells: _Cells
+    runs: Runs, scenario: Scenario, result: AtlasResult, settings: Settings, cells: Cells
 ) -> list[dict[str, Any]]:
     """The checks that apply to the factors studied (module docstring), JSON-ready."""
     out = [_friction(runs, scenario, result, settings, cells), _delta(scenario, result, runs)]

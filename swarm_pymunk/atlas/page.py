@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
-import base64
 import html
 import math
 from typing import TYPE_CHECKING, Any
 
 from swarm_pymunk.atlas import analysis
-from swarm_pymunk.atlas.figures import factor_panel, figure_page, heatmap, png_bytes
+from swarm_pymunk.atlas.figures import factor_panel, figure_page, heatmap, img_tag, png_bytes
 from swarm_pymunk.atlas.text import short
 
 if TYPE_CHECKING:
-    from swarm_pymunk.atlas.study import AtlasResult, FactorResult
+    from swarm_pymunk.atlas.records import AtlasResult, FactorResult
 
 __all__ = ["write_page"]
 
@@ -27,11 +26,6 @@ tr.nominal td { font-weight: bold; } tr.bad td { color: #b00; }
 .findings li { margin: 0.25em 0; } img { max-width: 100%; }
 .note { color: #555; font-size: 0.92em; } video { max-width: 49%; }
 """
-
-
-def _img(data: bytes, alt: str) -> str:
-    b64 = base64.b64encode(data).decode()
-    return f'<img alt="{html.escape(alt)}" src="data:image/png;base64,{b64}">'
 
 
 def _num(v: float, digits: str = ".3g") -> str:
@@ -158,14 +152,14 @@ def write_page(result: AtlasResult) -> None:
         "<h2>Breaking points</h2>",
         _points(result),
         "<h2>Factors one at a time</h2>",
-        _img(panels, "success rate per factor"),
+        img_tag(panels, "success rate per factor"),
         *(_factor_table(fr) for fr in result.factors),
         "<h2>Interactions</h2>",
         "<p class='note'>Stage 2: each pair of factors that break, both at their edge (the last "
         "level that still succeeds alone). I = p(a) + p(b) − p(nominal) − p(a, b).</p>",
         _pairs_table(result),
         *(
-            _img(png_bytes(lambda fig, g=g: _one_heatmap(fig, g), 8, 6, dpi=110), "heat map")
+            img_tag(png_bytes(lambda fig, g=g: _one_heatmap(fig, g), 8, 6, dpi=110), "heat map")
             for g in result.grids
         ),
         "<h2>Best and worst runs</h2>",

@@ -15,7 +15,7 @@ from swarm_pymunk.atlas.points import DURATION_FACTOR, Settings, find_points, wr
 if TYPE_CHECKING:
     from pathlib import Path
 
-    from swarm_pymunk.atlas.study import AtlasResult, _Runs
+    from swarm_pymunk.atlas.records import AtlasResult, Runs
     from swarm_pymunk.schema.scenario import Scenario
     from swarm_pymunk.sweep.expand import RunSpec
 
@@ -52,7 +52,7 @@ def _key(v: Any) -> str:
 class _Cells:
     """rows(factor, [(value, seed)], duration) on the atlas's store (`points.Rows`)."""
 
-    def __init__(self, runs: _Runs):
+    def __init__(self, runs: Runs):
         self.runs = runs
         self.specs: dict[str, RunSpec] = {}
 
@@ -94,7 +94,7 @@ class _Cells:
 
 
 def stage_points(
-    runs: _Runs, scenario: Scenario, result: AtlasResult, settings: Settings
+    runs: Runs, scenario: Scenario, result: AtlasResult, settings: Settings
 ) -> list[RunSpec]:
     """Refine every numeric factor's breaking points into result.points; the runs it made."""
     from swarm_pymunk.atlas.mechanisms import explanation_checks
