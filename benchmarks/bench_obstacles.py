@@ -32,7 +32,7 @@ def main():
     args = ap.parse_args()
     sc = load_scenario("scenarios/physics/obstacles.yaml")
     surfaces = ref.Surfaces.from_scenario(sc.obstacles, sc.arena)
-    law = ref.ObstacleLaw(1.0, 4, 1.0, True, 0.05)
+    law = ref.ObstacleLaw(range=1.0, exponent=4, gain=1.0, smooth=True, floor=0.05)
     print(f"{surfaces.count} surfaces")
     print("| N | numpy push ms | numba push ms | numpy distances ms | numba distances ms |")
     print("|---:|---:|---:|---:|---:|")

@@ -4,9 +4,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from swarm_pymunk.input.scenario import load_scenario
-from swarm_pymunk.laws.control import ControlLaw, PairLaws, ProximityLaw, RepulsionLaw
+from swarm_pymunk.laws.control import ControlLaw
 from swarm_pymunk.laws.graphs import build_graph
 from swarm_pymunk.laws.pairs import NumpyPairForces
+from swarm_pymunk.laws.potentials import PairLaws, ProximityLaw, RepulsionLaw
 from swarm_pymunk.laws.sensing import Sensor
 from swarm_pymunk.schema.scenario import EdgeList
 from swarm_pymunk.shapes import Circle

@@ -112,20 +112,20 @@ def test_nearest_points_lie_on_their_surfaces():
 
 @pytest.mark.parametrize("cutoff", ["hard", "smooth"])
 def test_push_is_minus_gradient_of_the_potential(cutoff):
-    law = ob.ObstacleLaw(1.5, 4, 0.7, cutoff == "smooth", 0.05)
+    law = ob.ObstacleLaw(range=1.5, exponent=4, gain=0.7, smooth=cutoff == "smooth", floor=0.05)
     sc = scenario()
     surfaces = surfaces_of(sc)
 
     def potential(p):
         d, _ = ob.signed_distances(surfaces, p[None])
-        near = d[0] < law.reach
+        near = d[0] < law.range
         return law.potential(d[0][near]).sum()
 
     q = free_points(sc, 400, seed=2)
     d, _ = ob.signed_distances(surfaces, q)
     # keep points with a surface in range, none at the cutoff, the floor or a ridge
-    near = (d < law.reach).any(axis=1)
-    safe = near & (np.abs(d - law.reach) > 0.02).all(axis=1) & (d > 0.1).all(axis=1)
+    near = (d < law.range).any(axis=1)
+    safe = near & (np.abs(d - law.range) > 0.02).all(axis=1) & (d > 0.1).all(axis=1)
     q = q[safe][:40]
     assert len(q) >= 20
     term = ob.obstacle_term(law, surfaces, q)
@@ -136,16 +136,16 @@ def test_push_is_minus_gradient_of_the_potential(cutoff):
 
 
 def test_smooth_cutoff_vanishes_in_value_and_slope_at_the_range():
-    law = ob.ObstacleLaw(1.5, 4, 1.0, True, 0.05)
+    law = ob.ObstacleLaw(range=1.5, exponent=4, gain=1.0, smooth=True, floor=0.05)
     assert law.potential(np.array([1.5]))[0] == pytest.approx(0.0, abs=1e-12)
     assert law.magnitude(np.array([1.5]))[0][0] == pytest.approx(0.0, abs=1e-12)
-    hard = ob.ObstacleLaw(1.5, 4, 1.0, False, 0.05)
+    hard = ob.ObstacleLaw(range=1.5, exponent=4, gain=1.0, smooth=False, floor=0.05)
     assert hard.magnitude(np.array([0.5]))[0][0] == pytest.approx(4 * 0.5**-5)  # k d^-(k+1)
     assert hard.potential(np.array([0.5]))[0] == pytest.approx(0.5**-4)
 
 
 def test_hand_value_of_the_push_near_a_wall_and_in_a_corner():
-    law = ob.ObstacleLaw(1.0, 2, 1.0, False, 0.05)
+    law = ob.ObstacleLaw(range=1.0, exponent=2, gain=1.0, smooth=False, floor=0.05)
     walls = ob.Surfaces.from_scenario([], load_scenario(
         {"robots": {"count": 1, "start": {"kind": "positions", "xy": [[0, 0]]}},
          "shape": {"kind": "circle", "center": [0, 0], "radius": 1},
@@ -159,7 +159,7 @@ def test_hand_value_of_the_push_near_a_wall_and_in_a_corner():
 
 
 def test_a_robot_inside_an_obstacle_is_pushed_out_at_the_floor_and_counted():
-    law = ob.ObstacleLaw(1.0, 4, 1.0, False, 0.05)
+    law = ob.ObstacleLaw(range=1.0, exponent=4, gain=1.0, smooth=False, floor=0.05)
     surfaces = surfaces_of(scenario(arena=None))
     q = np.array([[3.2, 2.0], [-3.0, 3.0]])  # inside the disc, inside the box
     for impl in (ob, nb):
@@ -175,7 +175,7 @@ def test_locality_an_obstacle_out_of_range_changes_no_bit():
     q = free_points(sc, 2000, seed=3)
     extra = {"kind": "circle", "center": [0.0, 0.0], "radius": 0.5}
     more = surfaces_of(scenario(obstacles=[*OBSTACLES, extra]))
-    reach = ob.signed_distances(more, q)[0][:, 1] < law.reach  # the new disc is surface 1
+    reach = ob.signed_distances(more, q)[0][:, 1] < law.range  # the new disc is surface 1
     assert 10 < reach.sum() < len(q) - 10
     for impl in (ob, nb):
         base = impl.obstacle_term(law, surfaces_of(sc), q).u
@@ -199,11 +199,11 @@ def test_compiled_twin_matches_the_reference():
         d_nb, n_nb = nb.signed_distances(surfaces, q)
         assert np.allclose(d_nb, d_ref, rtol=0, atol=1e-12)
         assert np.allclose(n_nb, n_ref, rtol=0, atol=1e-12)
-        culled, _ = nb.signed_distances(surfaces, q, reach=law.reach)
-        close = d_ref < law.reach
+        culled, _ = nb.signed_distances(surfaces, q, horizon=law.range)
+        close = d_ref < law.range
         assert np.allclose(culled[close], d_ref[close], rtol=0, atol=1e-12)
         same = np.isclose(culled, d_ref, rtol=0, atol=1e-12)
-        assert np.all(same | (np.isinf(culled) & (d_ref >= law.reach)))
+        assert np.all(same | (np.isinf(culled) & (d_ref >= law.range)))
         ref, fast = ob.obstacle_term(law, surfaces, q), nb.obstacle_term(law, surfaces, q)
         assert np.allclose(fast.u, ref.u, rtol=1e-12, atol=1e-9)
         assert fast.energy == pytest.approx(ref.energy, rel=1e-12)
@@ -215,5 +215,7 @@ def test_no_surfaces_no_push():
     q = np.zeros((3, 2))
     assert empty.count == 0
     for impl in (ob, nb):
-        term = impl.obstacle_term(ob.ObstacleLaw(1.0, 4, 1.0, True, 0.05), empty, q)
+        term = impl.obstacle_term(
+            ob.ObstacleLaw(range=1.0, exponent=4, gain=1.0, smooth=True, floor=0.05), empty, q
+        )
         assert not term.u.any() and term.energy == 0.0

@@ -155,7 +155,7 @@ def test_the_progress_bar_counts_whole_steps_and_ends_at_100_percent():
 
 def test_the_compiled_state_check_agrees_with_numpy():
     """kernels.state_within against the expression it replaced, on states that pass and fail."""
-    from swarm_pymunk.laws.pair_kernels import state_within
+    from swarm_pymunk.laws.tick_kernels import state_within
 
     rng = np.random.default_rng(5)
     for trial in range(200):

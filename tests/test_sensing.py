@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from swarm_pymunk.input.scenario import load_scenario
-from swarm_pymunk.laws.control import PairLaws, repulsion_energy
 from swarm_pymunk.laws.pairs import CompiledPairForces, NumpyPairForces
+from swarm_pymunk.laws.potentials import PairLaws, repulsion_energy
 from swarm_pymunk.laws.sensing import Sensor
 
 

@@ -9,6 +9,7 @@ Each robot adds its surfaces in the order of `Surfaces`, so locality holds bit f
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -16,13 +17,24 @@ from numba import njit
 from swarm_pymunk.laws.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
 
 
-def pack(surfaces: Surfaces) -> tuple[np.ndarray, ...]:
-    """Flat arrays for the kernels.
+class PackedSurfaces(NamedTuple):
+    """`Surfaces` as flat arrays for the kernels, in `Surfaces` order (m).
 
-    Returns:
-        circles, segments, polygon vertices (V, 2) and their starts (P + 1,), walls, and a
-        bounding circle [cx, cy, R] per non-wall surface (to skip far ones), in `Surfaces` order.
+    circles (C, 3), segments (S, 5), walls (W, 3) as in `Surfaces`; the polygons' vertices
+    (V, 2) one after another, polygon p's from starts[p] to starts[p + 1] (P + 1,); and a
+    bounding circle [cx, cy, R] (C + S + P, 3) per non-wall surface, to skip far ones.
     """
+
+    circles: np.ndarray
+    segments: np.ndarray
+    vertices: np.ndarray
+    starts: np.ndarray
+    walls: np.ndarray
+    bounds: np.ndarray
+
+
+def pack(surfaces: Surfaces) -> PackedSurfaces:
+    """The flat arrays of `surfaces` (built once per run)."""
     polys = surfaces.polygons
     xy = np.concatenate(polys) if polys else np.zeros((0, 2))
     start = np.zeros(len(polys) + 1, dtype=np.int64)
@@ -36,13 +48,21 @@ def pack(surfaces: Surfaces) -> tuple[np.ndarray, ...]:
         c = p.mean(axis=0)
         bounds.append(np.array([[*c, np.hypot(*(p - c).T).max()]]))
     bounds_arr = np.ascontiguousarray(np.concatenate(bounds).reshape(-1, 3))
-    return surfaces.circles, seg, np.ascontiguousarray(xy), start, surfaces.walls, bounds_arr
+    return PackedSurfaces(
+        circles=surfaces.circles,
+        segments=seg,
+        vertices=np.ascontiguousarray(xy),
+        starts=start,
+        walls=surfaces.walls,
+        bounds=bounds_arr,
+    )
 
 
 @njit(cache=True, inline="always")
-def _far(x, y, bounds, k, reach):
+def _far(x, y, bounds, k, horizon):
+    """Whether surface k's bounding circle lies `horizon` or more from (x, y)."""
     dx, dy = x - bounds[k, 0], y - bounds[k, 1]
-    r = bounds[k, 2] + reach
+    r = bounds[k, 2] + horizon
     return dx * dx + dy * dy >= r * r
 
 
@@ -81,21 +101,24 @@ def _polygon(x, y, xy, lo, hi):
 
 
 @njit(cache=True)
-def _row(x, y, circles, segments, xy, start, walls, bounds, reach, d, normal):
+def _row(x, y, surfaces, horizon, d, normal):
     """Distances d (K,) and normals (K, 2) of the point (x, y), in the order of `Surfaces`.
 
-    d = inf for a surface whose bounding circle lies `reach` or more away.
+    surfaces: `PackedSurfaces`; d = inf for a surface whose bounding circle lies `horizon`
+    or more away.
     """
+    circles, segments, xy = surfaces.circles, surfaces.segments, surfaces.vertices
+    start, walls, bounds = surfaces.starts, surfaces.walls, surfaces.bounds
     k = 0
     for c in range(circles.shape[0]):
-        if _far(x, y, bounds, k, reach):
+        if _far(x, y, bounds, k, horizon):
             d[k] = math.inf
         else:
             r, nx, ny = _radial(x, y, circles[c, 0], circles[c, 1], 1.0, 0.0)
             d[k], normal[k, 0], normal[k, 1] = r - circles[c, 2], nx, ny
         k += 1
     for s in range(segments.shape[0]):
-        if _far(x, y, bounds, k, reach):
+        if _far(x, y, bounds, k, horizon):
             d[k] = math.inf
             k += 1
             continue
@@ -110,7 +133,7 @@ def _row(x, y, circles, segments, xy, start, walls, bounds, reach, d, normal):
         d[k], normal[k, 0], normal[k, 1] = r - segments[s, 4], nx, ny
         k += 1
     for p in range(start.shape[0] - 1):
-        if _far(x, y, bounds, k, reach):
+        if _far(x, y, bounds, k, horizon):
             d[k] = math.inf
         else:
             dist, nx, ny = _polygon(x, y, xy, start[p], start[p + 1])
@@ -123,40 +146,46 @@ def _row(x, y, circles, segments, xy, start, walls, bounds, reach, d, normal):
 
 
 @njit(cache=True)
-def surface_distances(q, circles, segments, xy, start, walls, bounds, reach, d, normal):
+def surface_distances(q, surfaces, horizon, d, normal):
     """Fill d (N, K) and normal (N, K, 2) as `obstacles.signed_distances` does.
 
-    inf where a bounding circle is `reach` or more away (reach = inf computes all).
+    surfaces: `PackedSurfaces`; inf where a bounding circle is `horizon` or more away
+    (horizon = inf computes all).
     """
     for i in range(q.shape[0]):
-        _row(q[i, 0], q[i, 1], circles, segments, xy, start, walls, bounds, reach, d[i], normal[i])
+        _row(q[i, 0], q[i, 1], surfaces, horizon, d[i], normal[i])
 
 
 @njit(cache=True)
-def _push(q, circles, segments, xy, start, walls, bounds, law, u):
-    reach, k, gain, smooth, floor = law
-    k = int(k)
+def push_all(q, surfaces, law, u):
+    """The push of every robot at q (N, 2) into u (N, 2), m/s²; returns (energy, clips).
+
+    surfaces: `PackedSurfaces`; law: an `ObstacleLaw`. Each robot adds its surfaces within
+    range in the order of `Surfaces` (the clipped power law of `power`).
+    """
     energy, clips = 0.0, 0
-    edge_mag = gain * k * reach ** (-k - 1)
-    edge_g = gain * reach ** (-k)
-    n_surf = circles.shape[0] + segments.shape[0] + start.shape[0] - 1 + walls.shape[0]
+    k, gain, edge = law.exponent, law.gain, law.range
+    edge_mag = gain * k * edge ** (-k - 1)
+    edge_g = gain * edge ** (-k)
+    n_surf = surfaces.circles.shape[0] + surfaces.segments.shape[0]
+    n_surf += surfaces.starts.shape[0] - 1 + surfaces.walls.shape[0]
     d = np.empty(n_surf)
     normal = np.empty((n_surf, 2))
     for i in range(q.shape[0]):
-        _row(q[i, 0], q[i, 1], circles, segments, xy, start, walls, bounds, reach, d, normal)
+        _row(q[i, 0], q[i, 1], surfaces, law.range, d, normal)
         ux, uy = 0.0, 0.0
         for j in range(n_surf):
             dij = d[j]
-            if not dij < reach:
+            if not dij < law.range:
                 continue
-            if dij < floor:
+            if dij < law.floor:
                 clips += 1
-            dc = max(dij, floor)
+            dc = max(dij, law.floor)
             mag = gain * k * dc ** (-k - 1)
             g = gain * dc ** (-k)
-            if smooth:
+            if law.smooth:
                 mag -= edge_mag
-                g = g - edge_g + edge_mag * (dc - reach)
+                g = g - edge_g + edge_mag * (dc - edge)
             ux += mag * normal[j, 0]
             uy += mag * normal[j, 1]
             energy += g
@@ -165,24 +194,28 @@ def _push(q, circles, segments, xy, start, walls, bounds, law, u):
 
 
 def signed_distances(
-    surfaces: Surfaces, q: np.ndarray, reach: float = math.inf
+    surfaces: Surfaces, q: np.ndarray, horizon: float = math.inf
 ) -> tuple[np.ndarray, np.ndarray]:
     """Compiled `obstacles.signed_distances`: (N, K) distances, m, and (N, K, 2) normals.
 
-    With a finite `reach`, surfaces whose bounding circle is that far from a robot or more
-    get d = inf there (their true distance is at least `reach`).
+    With a finite `horizon` (m), surfaces whose bounding circle is that far from a robot or
+    more get d = inf there (their true distance is at least `horizon`).
     """
     d = np.empty((len(q), surfaces.count))
     normal = np.zeros((len(q), surfaces.count, 2))
     q = np.ascontiguousarray(q, dtype=np.float64)
-    surface_distances(q, *pack(surfaces), float(reach), d, normal)
+    surface_distances(q, pack(surfaces), float(horizon), d, normal)
     return d, normal
 
 
 def obstacle_term(law: ObstacleLaw, surfaces: Surfaces, q: np.ndarray) -> ObstacleTerm:
     """Compiled `obstacles.obstacle_term` (the same law; equal up to rounding)."""
+    return packed_term(law, pack(surfaces), q)
+
+
+def packed_term(law: ObstacleLaw, surfaces: PackedSurfaces, q: np.ndarray) -> ObstacleTerm:
+    """`obstacle_term` on surfaces packed beforehand (`pack`), for robots at q (N, 2)."""
     u = np.zeros((len(q), 2))
-    record = (law.reach, float(law.k), law.gain, float(law.smooth), law.floor)
     q = np.ascontiguousarray(q, dtype=np.float64)
-    energy, clips = _push(q, *pack(surfaces), record, u)
+    energy, clips = push_all(q, surfaces, law, u)
     return ObstacleTerm(u, float(energy), int(clips))

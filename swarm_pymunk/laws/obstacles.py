@@ -21,20 +21,23 @@ lets two shapes overlap by its slop, and the shape term's pull decides how close
 stops anyway (gain · k · d^-(k+1) = shape pull, e.g. d ≈ 0.7 m for gain 1, k = 4, a pull of
 20 m/s²).
 
-**The law** (`ObstacleLaw`, `obstacle_term`): g = gain · d^-k for d < range (strictly, as robots
-sense robots within δ), and the push −∇g = gain · k · d^-(k+1) ν (an acceleration, m/s²,
-as the pair terms of eq. 3). `smooth` shifts value and slope to zero at the range. d is
-clipped below `floor` (default range/20; inside an obstacle the push is the floor's, outward)
-and each clipped (robot, surface) pair is counted. Every surface within range of a robot
+**The law** (`ObstacleLaw`, `obstacle_term`): g = gain · d^-k for d < range (strictly, as
+robots sense robots within δ), k = `exponent`, and the push −∇g = gain · k · d^-(k+1) ν (an
+acceleration, m/s², as the pair terms of eq. 3; the clipped power law of `power`). `smooth`
+shifts value and slope to zero at the range. d is clipped below `floor` (default range/20;
+inside an obstacle the push is the floor's, outward) and each clipped (robot, surface) pair
+is counted. Every surface within range of a robot
 pushes, so a robot in a corner feels both walls.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
+from swarm_pymunk.laws.power import potential_array, push_array
 from swarm_pymunk.schema.scenario import (
     BoxObstacle,
     CircleObstacle,
@@ -198,38 +201,37 @@ def _each_surface(surfaces: Surfaces, q: np.ndarray):
         yield q @ np.array([nx, ny]) - c, np.broadcast_to(np.array([nx, ny]), q.shape)
 
 
-@dataclass(frozen=True, slots=True)
-class ObstacleLaw:
-    """g = gain · d^-k on surfaces with d < range; `smooth` shifts value and slope to 0 there."""
+class ObstacleLaw(NamedTuple):
+    """g = gain · d^-exponent on surfaces with d < range (m); `floor`, `smooth` as eq. 4's.
 
-    reach: float
-    k: int
-    gain: float
-    smooth: bool
+    The record of the `obstacle` interaction, read by the numpy reference and passed as it
+    is to the compiled kernel (`obstacle_kernels`).
+    """
+
+    range: float
+    exponent: int
     floor: float
+    gain: float = 1.0
+    smooth: bool = False
 
     @classmethod
     def from_spec(cls, spec: ObstacleRepulsion) -> ObstacleLaw:
         """Build from a validated `obstacle` interaction."""
-        return cls(spec.range, spec.exponent, spec.gain, spec.cutoff == "smooth", spec.d_floor)
+        return cls(
+            range=float(spec.range),
+            exponent=int(spec.exponent),
+            floor=float(spec.d_floor),
+            gain=float(spec.gain),
+            smooth=spec.cutoff == "smooth",
+        )
 
     def magnitude(self, d: np.ndarray) -> tuple[np.ndarray, int]:
         """-dg/dd ≥ 0 (push out) at distances d < range (any shape), and the clip count."""
-        clipped = d < self.floor
-        dc = np.maximum(d, self.floor)
-        mag = self.gain * self.k * dc ** (-self.k - 1)
-        if self.smooth:
-            mag = mag - self.gain * self.k * self.reach ** (-self.k - 1)
-        return mag, int(np.count_nonzero(clipped))
+        return push_array(d, self.range, self)
 
     def potential(self, d: np.ndarray) -> np.ndarray:
         """g(d) for d < range, with the same clipping as the force."""
-        dc = np.maximum(d, self.floor)
-        g = self.gain * dc ** (-self.k)
-        if self.smooth:
-            R = self.reach
-            g = g - self.gain * R ** (-self.k) + self.gain * self.k * R ** (-self.k - 1) * (dc - R)
-        return g
+        return potential_array(d, self.range, self)
 
 
 @dataclass(frozen=True, slots=True)
@@ -257,7 +259,7 @@ def obstacle_term(law: ObstacleLaw, surfaces: Surfaces, q: np.ndarray) -> Obstac
     u = np.zeros((len(q), 2))
     energy, clips = 0.0, 0
     for d, normal in _each_surface(surfaces, q):
-        near = d < law.reach
+        near = d < law.range
         if not near.any():
             continue
         mag, c = law.magnitude(d[near])

@@ -7,7 +7,7 @@ sum eq. 4 and eq. 5 over what each robot senses; they differ only by floating-po
 rounding (another summation order). `NumpyPairForces` is the reference (KD-tree pairs,
 `np.bincount` sums); `CompiledPairForces` visits only what the law uses in one numba pass,
 and owns what that needs: the Verlet lists of the repulsion and the CSR arrays of G_d.
-`make_pair_forces` chooses one, once per run.
+`make_pair_forces` chooses one, once per run (the twin pattern of `swarm_pymunk.laws`).
 """
 
 from __future__ import annotations
@@ -18,9 +18,11 @@ from typing import Protocol
 
 import numpy as np
 
-from swarm_pymunk.laws import pair_kernels as kernels
-from swarm_pymunk.laws.control import PairLaws, repulsion_energy
-from swarm_pymunk.laws.sensing import Sensed, Sensor, stream_hash
+from swarm_pymunk.laws.cells import Adjacency, VerletLists
+from swarm_pymunk.laws.pair_kernels import SensingParams, pair_sums
+from swarm_pymunk.laws.potentials import PairLaws, repulsion_energy
+from swarm_pymunk.laws.sensing import Sensed, Sensor
+from swarm_pymunk.laws.splitmix import stream_hash
 
 
 @dataclass(frozen=True, slots=True)
@@ -32,7 +34,7 @@ class PairTerms:
         repulsion_clips: pairs clipped at the repulsion floor this tick.
         proximity_clips: edges clipped at the proximity floor this tick.
         min_distance: smallest true distance between living robots found this tick, m:
-            exact whenever it is below the sensing range (numpy) or the repulsion reach
+            exact whenever it is below the sensing range (numpy) or the repulsion cell
             (compiled), else inf.
         repulsion_energy: Σ g of eq. 4 over pairs within δ (true positions), when asked for.
     """
@@ -56,13 +58,11 @@ class PairForces(Protocol):
         ...
 
 
-def make_pair_forces(backend: str, laws: PairLaws, sensor: Sensor, n_robots: int) -> PairForces:
-    """The implementation named by `control.backend` ('numba' or 'numpy')."""
-    if backend == "numba":
+def make_pair_forces(laws: PairLaws, sensor: Sensor, n_robots: int, compiled: bool) -> PairForces:
+    """The compiled implementation, or the numpy reference (`control.backend: numpy`)."""
+    if compiled:
         return CompiledPairForces(laws, sensor, n_robots)
-    if backend == "numpy":
-        return NumpyPairForces(laws, sensor, n_robots)
-    raise ValueError(f"control.backend: unknown backend {backend!r}")  # pragma: no cover
+    return NumpyPairForces(laws, sensor, n_robots)
 
 
 class NumpyPairForces:
@@ -104,11 +104,11 @@ class NumpyPairForces:
             r = np.hypot(sensed.rel[:, 0], sensed.rel[:, 1])
             unit = _unit(sensed.rel, r, sensed.src, sensed.dst)
             rep, prox = self.laws.repulsion, self.laws.proximity
-            if rep is not None:
-                near = r < rep.range
+            near = r < rep.range
+            if near.any():
                 mag, rep_clips = rep.magnitude(r[near])
                 acc += _accumulate(sensed.src[near], mag[:, None] * unit[near], self.n)
-            if prox is not None:
+            if len(self.edge_keys):
                 on_edge = _member(sensed.keys, self.edge_keys)
                 band = on_edge & (r >= prox.range - prox.band)
                 mag, prox_clips = prox.magnitude(r[band])
@@ -117,43 +117,41 @@ class NumpyPairForces:
 
 
 class CompiledPairForces:
-    """Sense and sum in one numba pass (`kernels.pair_accelerations`).
+    """Sense and sum in one numba pass (`pair_kernels.pair_sums`).
 
-    Repulsion visits Verlet lists of the robots within the repulsion reach (δ, plus six
-    noise standard deviations when sensing is noisy) plus a skin; proximity visits each
-    robot's G_d neighbours, held here as CSR arrays.
+    Repulsion visits Verlet lists of the robots within δ (plus six noise standard
+    deviations when sensing is noisy) plus a skin; proximity visits each robot's G_d
+    neighbours, held here as CSR arrays. An absent law gets empty lists.
     """
 
     def __init__(self, laws: PairLaws, sensor: Sensor, n_robots: int):
         self.laws = laws
         self.sensor = sensor
         self.n = int(n_robots)
-        self.repulsion = laws.repulsion.params() if laws.repulsion is not None else None
-        self.proximity = laws.proximity.params() if laws.proximity is not None else None
-        self.graph = graph_adjacency(laws.edges, self.n) if self.proximity is not None else None
+        self.graph = graph_adjacency(laws.edges, self.n)
         rep = laws.repulsion
-        self.cell = (
-            min(rep.range + 6.0 * math.sqrt(2.0) * sensor.noise_std, sensor.range)
-            if rep is not None
-            else 0.0
-        )
-        self.verlet = VerletLists(self.cell)
-        self.law = kernels.pair_law(self.repulsion, self.proximity)
+        self.cell = 0.0
+        self.verlet = None
+        if rep.range > 0:
+            self.cell = min(rep.range + 6.0 * math.sqrt(2.0) * sensor.noise_std, sensor.range)
+            self.verlet = VerletLists(self.cell)
+        self.no_pairs = Adjacency.empty(self.n)
         noiseless = sensor.noise_std == 0 and sensor.dropout == 0
-        self._noiseless = sensing_params(sensor, 0) if noiseless else None  # same every tick
+        self.noiseless = sensing_params(sensor, 0) if noiseless else None  # same every tick
 
     def pair_terms(
         self, q: np.ndarray, alive: np.ndarray, tick: int, want_energy: bool = False
     ) -> PairTerms:
-        """Pair terms of eq. 3 at this tick (see `kernels.pair_accelerations`)."""
+        """Pair terms of eq. 3 at this tick (see `pair_kernels.pair_sums`)."""
         if self.sensor.range <= 0 or self.n < 2:
             return PairTerms(np.zeros((self.n, 2)), 0, 0, math.inf, 0.0 if want_energy else None)
-        near = self.verlet.lists(q, alive) if self.repulsion is not None else None
-        out = kernels.pair_sums(
+        near = self.verlet.lists(q, alive) if self.verlet is not None else self.no_pairs
+        out = pair_sums(
             q,
             alive,
-            self._noiseless or sensing_params(self.sensor, tick),
-            self.law,
+            self.noiseless or sensing_params(self.sensor, tick),
+            self.laws.repulsion,
+            self.laws.proximity,
             near,
             self.graph,
             self.cell,
@@ -168,58 +166,22 @@ class CompiledPairForces:
         )
 
 
-class VerletLists:
-    """Verlet lists of pairs within cell + skin (skin = cell / 2), rebuilt lazily.
-
-    They are rebuilt once a robot has moved skin / 2 (or the living set changed): any pair
-    closer than `cell` now was closer than cell + skin at the last build, so the kernel sees
-    every pair it needs. Each list is ascending, so a robot's sum never depends on when (or
-    because of whom) the lists were rebuilt.
-    """
-
-    def __init__(self, cell: float):
-        self.cell = float(cell)
-        self.skin = 0.5 * self.cell
-        self._order: np.ndarray | None = None  # last cell order (a warm start for the sort)
-        self._built_at: np.ndarray | None = None  # positions at the last build
-        self._built_alive: np.ndarray | None = None
-        self._lists: kernels.Adjacency | None = None
-
-    def lists(self, q: np.ndarray, alive: np.ndarray) -> kernels.Adjacency:
-        """The lists for positions q (N, 2), rebuilt only when they could miss a pair."""
-        if (
-            self._lists is None
-            or self._built_at.shape != q.shape
-            or not np.array_equal(self._built_alive, alive)
-            or kernels.max_displacement2(q, self._built_at, alive) > (0.5 * self.skin) ** 2
-        ):
-            reach = self.cell + self.skin
-            if self._order is None or len(self._order) != len(q):
-                self._order = np.arange(len(q), dtype=np.int64)
-            order, keys = kernels.cell_order(q, alive, reach, self._order)
-            self._order = order
-            ptr, idx = kernels.verlet_lists(q, alive, order, keys, reach)
-            self._lists = kernels.Adjacency(ptr, idx)
-            self._built_at, self._built_alive = q.copy(), alive.copy()
-        return self._lists
-
-
-def graph_adjacency(edges: np.ndarray, n: int) -> kernels.Adjacency:
+def graph_adjacency(edges: np.ndarray, n: int) -> Adjacency:
     """G_d's undirected edges (E, 2) as CSR adjacency in both directions, ascending."""
     both = np.concatenate([edges, edges[:, ::-1]]) if len(edges) else edges.reshape(0, 2)
     keys = np.unique(both[:, 0] * n + both[:, 1]) if len(both) else np.zeros(0, np.int64)
     counts = np.bincount(both[:, 0], minlength=n) if len(both) else np.zeros(n, np.int64)
     ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
-    return kernels.Adjacency(ptr, (keys % n).astype(np.int64))
+    return Adjacency(ptr, (keys % n).astype(np.int64))
 
 
-def sensing_params(sensor: Sensor, tick: int) -> kernels.SensingParams:
+def sensing_params(sensor: Sensor, tick: int) -> SensingParams:
     """The sensor's model and this tick's noise and dropout hashes, for the kernel."""
     if sensor.noise_std == 0 and sensor.dropout == 0:
         hashes = (np.uint64(0), np.uint64(0), np.uint64(0))
     else:
         hashes = tuple(np.uint64(stream_hash(sensor.seed, tick, k)) for k in (1, 2, 3))
-    return kernels.SensingParams(
+    return SensingParams(
         range=sensor.range,
         noise_std=sensor.noise_std,
         dropout=sensor.dropout,

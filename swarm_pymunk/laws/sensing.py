@@ -2,8 +2,8 @@
 
 Vectorised over all robots, but observably local: what robot i senses depends only on the
 robots within its range. Pairs are sorted by (i, j), and noise and dropout are drawn from a
-counter-based hash of (seed, tick, i, j), so moving a robot that i cannot sense never changes
-a bit of what i senses, nor of the order in which i sums its neighbours' forces.
+counter-based hash of (seed, tick, i, j) (`splitmix`), so moving a robot that i cannot sense
+never changes a bit of what i senses, nor of the order in which i sums its neighbours' forces.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-_MASK64 = np.uint64(0xFFFFFFFFFFFFFFFF)
+from swarm_pymunk.laws.splitmix import pair_uniforms
 
 
 @dataclass(frozen=True, slots=True)
@@ -34,45 +34,6 @@ class Sensed:
     rel: np.ndarray
     keys: np.ndarray
     min_distance: float = float("inf")
-
-
-def _splitmix64(x: np.ndarray) -> np.ndarray:
-    """The splitmix64 finaliser on uint64 arrays (wrapping arithmetic)."""
-    with np.errstate(over="ignore"):
-        x = (x + np.uint64(0x9E3779B97F4A7C15)) & _MASK64
-        x = ((x ^ (x >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)) & _MASK64
-        x = ((x ^ (x >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)) & _MASK64
-        return x ^ (x >> np.uint64(31))
-
-
-def _mix_int(x: int) -> int:
-    """splitmix64 on a Python int (the same bits as `_splitmix64`)."""
-    m = 0xFFFFFFFFFFFFFFFF
-    x = (x + 0x9E3779B97F4A7C15) & m
-    x = ((x ^ (x >> 30)) * 0xBF58476D1CE4E5B9) & m
-    x = ((x ^ (x >> 27)) * 0x94D049BB133111EB) & m
-    return x ^ (x >> 31)
-
-
-def stream_hash(seed: int, tick: int, stream: int) -> int:
-    """The per-(seed, tick, stream) key that pair hashes start from, as a uint64 value."""
-    m = 0xFFFFFFFFFFFFFFFF
-    h = _mix_int((seed & m) ^ ((stream * 0x632BE59BD9B4E019) & m))
-    return _mix_int(h ^ (tick & m))
-
-
-def pair_uniforms(
-    seed: int, tick: int, src: np.ndarray, dst: np.ndarray, stream: int
-) -> np.ndarray:
-    """Uniform numbers in (0, 1), one per pair, from a hash of (seed, tick, src, dst, stream).
-
-    Returns (P,) float64. Counter-based, so the value for a pair never depends on other pairs.
-    """
-    h = np.uint64(stream_hash(seed, tick, stream))
-    with np.errstate(over="ignore"):
-        x = _splitmix64(h ^ src.astype(np.uint64))
-        x = _splitmix64(x ^ (dst.astype(np.uint64) * np.uint64(0xD6E8FEB86659FD93)))
-    return ((x >> np.uint64(11)).astype(np.float64) + 0.5) * (1.0 / 9007199254740992.0)
 
 
 class Sensor:

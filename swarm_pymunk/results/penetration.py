@@ -58,7 +58,7 @@ def deepest_overlap(q: np.ndarray, radii: np.ndarray, surfaces: Surfaces | None 
         if depth[k] > 0:
             best = Overlap(float(depth[k]), int(live[pairs[k, 0]]), int(live[pairs[k, 1]]))
     if surfaces is not None and surfaces.count:
-        d, _ = signed_distances(surfaces, ql, reach=float(rl.max()))
+        d, _ = signed_distances(surfaces, ql, horizon=float(rl.max()))
         depth = rl[:, None] - d
         i, k = np.unravel_index(int(np.argmax(depth)), depth.shape)
         if depth[i, k] > best.depth:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from swarm_pymunk.laws.sensing import pair_uniforms
+from swarm_pymunk.laws.splitmix import pair_uniforms
 
 # hash streams; sensing uses 1 (dropout), 2 and 3 (noise)
 _GAIN, _ACT_R, _ACT_A, _SELF_R, _SELF_A = 11, 12, 13, 14, 15

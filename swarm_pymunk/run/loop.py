@@ -19,8 +19,10 @@ from typing import Protocol
 
 import numpy as np
 
-from swarm_pymunk.laws.control import ControlLaw, ControlOutput, proximity_energy
-from swarm_pymunk.laws.pair_kernels import min_pair_distance, state_within
+from swarm_pymunk.laws.cells import min_pair_distance
+from swarm_pymunk.laws.control import ControlLaw, ControlOutput
+from swarm_pymunk.laws.potentials import proximity_energy
+from swarm_pymunk.laws.tick_kernels import state_within
 from swarm_pymunk.results.metrics import Tally, energy, frame_series
 from swarm_pymunk.robots.actuation import Drive
 from swarm_pymunk.run.clock import Clock

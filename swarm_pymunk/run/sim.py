@@ -25,10 +25,12 @@ from typing import Any
 import numpy as np
 
 from swarm_pymunk.errors import ScenarioError
-from swarm_pymunk.laws.control import ControlLaw, Localisation, ObstacleSensing, PairLaws
+from swarm_pymunk.laws.control import ControlLaw, Localisation
 from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
+from swarm_pymunk.laws.obstacle_forces import make_obstacle_forces
 from swarm_pymunk.laws.obstacles import ObstacleLaw, Surfaces
 from swarm_pymunk.laws.pairs import make_pair_forces
+from swarm_pymunk.laws.potentials import PairLaws
 from swarm_pymunk.laws.sensing import Sensor
 from swarm_pymunk.results.metrics import coverage, edge_lengths, final_metrics
 from swarm_pymunk.results.result import Result
@@ -233,16 +235,16 @@ def wire(
 def control_law(scenario: Scenario, setup: Setup) -> ControlLaw:
     """Eq. 3 of a prepared run: pair forces, sensed obstacles, localisation and delay."""
     control, sensing, seed = scenario.control, scenario.sensing, setup.sensing_seed
+    compiled = control.backend == "numba"  # the one reading of the backend for the laws
     sensor = Sensor(scenario.sensing_range, sensing.noise_std, sensing.dropout, seed)
-    pairs = make_pair_forces(
-        control.backend, PairLaws.from_spec(control, setup.edges), sensor, scenario.robots.count
-    )
+    laws = PairLaws.from_spec(control, setup.edges)
+    pairs = make_pair_forces(laws, sensor, scenario.robots.count, compiled)
     obstacles = None
     if control.obstacle is not None:
-        obstacles = ObstacleSensing(
+        obstacles = make_obstacle_forces(
             ObstacleLaw.from_spec(control.obstacle),
             Surfaces.from_scenario(scenario.obstacles, scenario.arena),
-            compiled=control.backend == "numba",
+            compiled,
         )
     own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
     return ControlLaw(control.shape_gain, control.damping, pairs, obstacles, own, sensing.delay)

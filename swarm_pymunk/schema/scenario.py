@@ -265,8 +265,9 @@ class Control(Model):
     )
     backend: Literal["numba", "numpy"] = Field(
         "numba",
-        description="Sensing and pair forces: one compiled pass over a cell list (numba), or "
-        "the numpy reference (KD-tree pairs); the same law, equal up to rounding.",
+        description="What computes sensing and pair forces, the obstacle push, the drive, the "
+        "speed governor and the noise: compiled kernels (numba) or the numpy reference; the "
+        "same laws, equal up to rounding.",
     )
 
     @property

@@ -1,0 +1,87 @@
+"""The clipped power law that eq. 4, eq. 5 and the obstacle push share, written once.
+
+Each law is g = gain · x^-k of a distance x > 0 (eq. 4: x = r; eq. 5: the gap x = ε − r;
+obstacles: x = d), acting while x is below an edge (δ; ε'; the obstacle range), with
+
+* x clipped below `floor` (the clipped pairs are counted), so g and the force stay finite;
+* `smooth`: value and slope shifted to zero at the edge, g_s(x) = g(x) − g(edge) − g'(edge)
+  (x − edge), so the energy is continuous where a pair enters or leaves the law.
+
+The force magnitude is −dg/dx = gain · k · x^-(k+1), minus gain · k · edge^-(k+1) when
+smooth. The law is read from its record's fields `exponent` (k), `gain`, `floor`, `smooth`
+(`potentials.RepulsionLaw`, `potentials.ProximityLaw`, `obstacles.ObstacleLaw`); the edge is
+passed beside it.
+
+Two forms of the same formula: `push` / `potential` are scalar numba functions inlined
+into the kernels (powers by repeated multiplication of 1/x), `push_array` /
+`potential_array` the numpy reference's (powers by the C library's pow). They agree to
+rounding; each form is bit-stable run to run.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, inline="always")
+def ipow(x, n):
+    """X ** n for a small non-negative integer n, by n multiplications."""
+    out = 1.0
+    for _ in range(n):
+        out *= x
+    return out
+
+
+@njit(cache=True, inline="always")
+def edge_slope(edge, law):
+    """What `smooth` subtracts from the force: gain · k · edge^-(k+1) (0 without it)."""
+    if law.smooth:
+        return law.gain * law.exponent * ipow(1.0 / edge, law.exponent + 1)
+    return 0.0
+
+
+@njit(cache=True, inline="always")
+def edge_value(edge, law):
+    """The value `smooth` subtracts from g: g at the edge, gain · edge^-k (0 without it)."""
+    if law.smooth:
+        return law.gain * ipow(1.0 / edge, law.exponent)
+    return 0.0
+
+
+@njit(cache=True, inline="always")
+def push(x, law, slope):
+    """−dg/dx at one distance x (clipped at the floor); slope = `edge_slope(edge, law)`."""
+    xc = max(x, law.floor)
+    return law.gain * law.exponent * ipow(1.0 / xc, law.exponent + 1) - slope
+
+
+@njit(cache=True, inline="always")
+def potential(x, edge, law, value, slope):
+    """The potential g at one distance x (clipped); value, slope: `edge_value`, `edge_slope`."""
+    xc = max(x, law.floor)
+    g = law.gain * ipow(1.0 / xc, law.exponent)
+    if law.smooth:
+        g = g - value + slope * (xc - edge)
+    return g
+
+
+def push_array(x: np.ndarray, edge: float, law) -> tuple[np.ndarray, int]:
+    """−dg/dx at distances x (P,), and how many of them were clipped at the floor."""
+    k, gain = law.exponent, law.gain
+    clipped = x < law.floor
+    xc = np.maximum(x, law.floor)
+    mag = gain * k * xc ** (-k - 1)
+    if law.smooth:
+        mag = mag - gain * k * edge ** (-k - 1)
+    return mag, int(np.count_nonzero(clipped))
+
+
+def potential_array(x: np.ndarray, edge: float, law) -> np.ndarray:
+    """The potential g at distances x (P,), with the same clipping as the force."""
+    k, gain = law.exponent, law.gain
+    xc = np.maximum(x, law.floor)
+    g = gain * xc ** (-k)
+    if law.smooth:
+        g = g - gain * edge ** (-k) + gain * k * edge ** (-k - 1) * (xc - edge)
+    return g
