@@ -15,6 +15,9 @@ import numpy as np
 from numba import njit
 
 from swarm_pymunk.laws.obstacles import ObstacleLaw, ObstacleTerm, Surfaces
+from swarm_pymunk.laws.power import inverse_power, scalar_law
+
+edge_slope, edge_value, push, potential = scalar_law(inverse_power)
 
 
 class PackedSurfaces(NamedTuple):
@@ -164,9 +167,7 @@ def push_all(q, surfaces, law, u):
     range in the order of `Surfaces` (the clipped power law of `power`).
     """
     energy, clips = 0.0, 0
-    k, gain, edge = law.exponent, law.gain, law.range
-    edge_mag = gain * k * edge ** (-k - 1)
-    edge_g = gain * edge ** (-k)
+    slope, value = edge_slope(law.range, law), edge_value(law.range, law)
     n_surf = surfaces.circles.shape[0] + surfaces.segments.shape[0]
     n_surf += surfaces.starts.shape[0] - 1 + surfaces.walls.shape[0]
     d = np.empty(n_surf)
@@ -180,15 +181,10 @@ def push_all(q, surfaces, law, u):
                 continue
             if dij < law.floor:
                 clips += 1
-            dc = max(dij, law.floor)
-            mag = gain * k * dc ** (-k - 1)
-            g = gain * dc ** (-k)
-            if law.smooth:
-                mag -= edge_mag
-                g = g - edge_g + edge_mag * (dc - edge)
+            mag = push(dij, law, slope)
             ux += mag * normal[j, 0]
             uy += mag * normal[j, 1]
-            energy += g
+            energy += potential(dij, law.range, law, value, slope)
         u[i, 0], u[i, 1] = ux, uy
     return energy, clips
 

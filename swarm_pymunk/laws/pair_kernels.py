@@ -28,8 +28,10 @@ from numba import njit
 
 from swarm_pymunk.laws.cells import Adjacency
 from swarm_pymunk.laws.potentials import ProximityLaw, RepulsionLaw
-from swarm_pymunk.laws.power import edge_slope, edge_value, potential, push
+from swarm_pymunk.laws.power import reciprocal_power, scalar_law
 from swarm_pymunk.laws.splitmix import uniform
+
+edge_slope, edge_value, push, potential = scalar_law(reciprocal_power)
 
 
 class SensingParams(NamedTuple):

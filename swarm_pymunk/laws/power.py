@@ -12,13 +12,16 @@ smooth. The law is read from its record's fields `exponent` (k), `gain`, `floor`
 (`potentials.RepulsionLaw`, `potentials.ProximityLaw`, `obstacles.ObstacleLaw`); the edge is
 passed beside it.
 
-Two forms of the same formula: `push` / `potential` are scalar numba functions inlined
-into the kernels (powers by repeated multiplication of 1/x), `push_array` /
-`potential_array` the numpy reference's (powers by the C library's pow). They agree to
-rounding; each form is bit-stable run to run.
+Two forms of the one formula: `scalar_law` builds the scalar numba functions a kernel
+inlines, `push_array` / `potential_array` are the numpy reference's (powers by the C
+library's pow). They agree to rounding. A kernel chooses how x^-n is computed (the one
+place the forms differ in rounding), so that each keeps the bits its runs, and the
+regression goldens, have always had.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -34,36 +37,65 @@ def ipow(x, n):
 
 
 @njit(cache=True, inline="always")
-def edge_slope(edge, law):
-    """What `smooth` subtracts from the force: gain · k · edge^-(k+1) (0 without it)."""
-    if law.smooth:
-        return law.gain * law.exponent * ipow(1.0 / edge, law.exponent + 1)
-    return 0.0
+def reciprocal_power(x, n):
+    """X^-n as (1/x)^n by n multiplications: the pair kernel's rounding."""
+    return ipow(1.0 / x, n)
 
 
 @njit(cache=True, inline="always")
-def edge_value(edge, law):
-    """The value `smooth` subtracts from g: g at the edge, gain · edge^-k (0 without it)."""
-    if law.smooth:
-        return law.gain * ipow(1.0 / edge, law.exponent)
-    return 0.0
+def inverse_power(x, n):
+    """X^-n as numba's x ** -n (x^n by squaring, then 1/·): the obstacle kernel's rounding."""
+    return x**-n
 
 
-@njit(cache=True, inline="always")
-def push(x, law, slope):
-    """−dg/dx at one distance x (clipped at the floor); slope = `edge_slope(edge, law)`."""
-    xc = max(x, law.floor)
-    return law.gain * law.exponent * ipow(1.0 / xc, law.exponent + 1) - slope
+class ScalarLaw(NamedTuple):
+    """The scalar law's four functions, inlined into a kernel (`scalar_law`).
+
+    edge_slope(edge, law): what `smooth` subtracts from the force, gain · k · edge^-(k+1)
+    (0 without it); edge_value(edge, law): g at the edge, gain · edge^-k (0 without it);
+    push(x, law, slope): −dg/dx at one distance x, clipped at the floor, with slope =
+    edge_slope; potential(x, edge, law, value, slope): g at one distance x, clipped.
+    """
+
+    edge_slope: object
+    edge_value: object
+    push: object
+    potential: object
 
 
-@njit(cache=True, inline="always")
-def potential(x, edge, law, value, slope):
-    """The potential g at one distance x (clipped); value, slope: `edge_value`, `edge_slope`."""
-    xc = max(x, law.floor)
-    g = law.gain * ipow(1.0 / xc, law.exponent)
-    if law.smooth:
-        g = g - value + slope * (xc - edge)
-    return g
+def scalar_law(power) -> ScalarLaw:
+    """The clipped power law on scalars, with x^-n computed by the numba function `power`.
+
+    Each kernel keeps the powers it was written with (`reciprocal_power` for the pairs,
+    `inverse_power` for obstacles): the same formula, the bits its runs have always had.
+    """
+
+    @njit(inline="always")
+    def edge_slope(edge, law):
+        if law.smooth:
+            return law.gain * law.exponent * power(edge, law.exponent + 1)
+        return 0.0
+
+    @njit(inline="always")
+    def edge_value(edge, law):
+        if law.smooth:
+            return law.gain * power(edge, law.exponent)
+        return 0.0
+
+    @njit(inline="always")
+    def push(x, law, slope):
+        xc = max(x, law.floor)
+        return law.gain * law.exponent * power(xc, law.exponent + 1) - slope
+
+    @njit(inline="always")
+    def potential(x, edge, law, value, slope):
+        xc = max(x, law.floor)
+        g = law.gain * power(xc, law.exponent)
+        if law.smooth:
+            g = g - value + slope * (xc - edge)
+        return g
+
+    return ScalarLaw(edge_slope, edge_value, push, potential)
 
 
 def push_array(x: np.ndarray, edge: float, law) -> tuple[np.ndarray, int]:
