@@ -93,7 +93,6 @@ MODULE_REASON_LINES = 5
 
 TEMPORARY_CYCLES: set[frozenset[str]] = {
     frozenset({"cli.py", "input/docgen.py"}),  # docgen runs cli.main for the usage text
-    frozenset({"laws/control.py", "laws/pairs.py"}),  # PairLaws <-> PairForces, PairTerms
 }
 """Import cycles (the modules of one strongly connected component) in folders other
 changes own."""
@@ -110,7 +109,6 @@ TEMPORARY_PRINTERS: set[str] = set()
 TEMPORARY_LONG: set[str] = {
     "cli.py",
     "input/scenario.py",
-    "laws/pair_kernels.py",
     "schema/scenario.py",
 }
 """Functions and classes (path::qualname) and modules (path) over the limits in files

@@ -24,9 +24,11 @@ from typing import Any
 import numpy as np
 
 from swarm_pymunk.engine.protocol import Engine
-from swarm_pymunk.laws.control import ControlLaw, Localisation, ObstacleSensing, PairLaws
+from swarm_pymunk.laws.control import ControlLaw, Localisation
+from swarm_pymunk.laws.obstacle_forces import make_obstacle_forces
 from swarm_pymunk.laws.obstacles import ObstacleLaw, Surfaces
 from swarm_pymunk.laws.pairs import make_pair_forces
+from swarm_pymunk.laws.potentials import PairLaws
 from swarm_pymunk.laws.sensing import Sensor
 from swarm_pymunk.results.result import Result
 from swarm_pymunk.robots.actuation import make_actuation
@@ -99,7 +101,7 @@ def wire(
         recorder = MemoryRecorder(
             clock.n_frames, n, velocities=scenario.record.velocities, forces=scenario.record.forces
         )
-    compiled = scenario.control.backend == "numba"  # numpy references or compiled twins
+    compiled = scenario.control.backend == "numba"  # the one reading: every twin follows it
     actuation = make_actuation(
         scenario,
         setup.masses,
@@ -112,7 +114,7 @@ def wire(
         initial_state(setup.start, actuation.width),
         clock,
         (world or make_world)(scenario, setup),
-        control_law(scenario, setup),
+        control_law(scenario, setup, compiled=compiled),
         actuation,
         setup.shapes,
         timeline,
@@ -122,19 +124,22 @@ def wire(
     return Run(scenario, setup, loop)
 
 
-def control_law(scenario: Scenario, setup: Setup) -> ControlLaw:
-    """Eq. 3 of a prepared run: pair forces, sensed obstacles, localisation and delay."""
+def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlLaw:
+    """Eq. 3 of a prepared run: pair forces, sensed obstacles, localisation and delay.
+
+    `compiled`: the numba twins (else the numpy references), read once from
+    `control.backend` by `wire`.
+    """
     control, sensing, seed = scenario.control, scenario.sensing, setup.sensing_seed
     sensor = Sensor(scenario.sensing_range, sensing.noise_std, sensing.dropout, seed)
-    pairs = make_pair_forces(
-        control.backend, PairLaws.from_spec(control, setup.edges), sensor, scenario.robots.count
-    )
+    laws = PairLaws.from_spec(control, setup.edges)
+    pairs = make_pair_forces(laws, sensor, scenario.robots.count, compiled)
     obstacles = None
     if control.obstacle is not None:
-        obstacles = ObstacleSensing(
+        obstacles = make_obstacle_forces(
             ObstacleLaw.from_spec(control.obstacle),
             Surfaces.from_scenario(scenario.obstacles, scenario.arena),
-            compiled=control.backend == "numba",
+            compiled,
         )
     own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
     return ControlLaw(control.shape_gain, control.damping, pairs, obstacles, own, sensing.delay)
