@@ -32,6 +32,7 @@ from swarm_pymunk.shapes.base import Shape
 
 if TYPE_CHECKING:
     from swarm_pymunk.laws.pairs import PairForces, PairTerms
+    from swarm_pymunk.laws.steering import Steering
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -237,6 +238,7 @@ class ControlLaw:
         obstacles: the sensed-obstacle term, or None.
         localisation: each robot's estimate of its own position (None: exact).
         delay: k ≥ 0, control ticks between sensing and acting.
+        steering: the gyroscopic steering around sensed surfaces (`steering`), or None.
     """
 
     def __init__(
@@ -247,6 +249,7 @@ class ControlLaw:
         obstacles: ObstacleSensing | None = None,
         localisation: Localisation | None = None,
         delay: int = 0,
+        steering: Steering | None = None,
     ):
         self.shape_gain = float(shape_gain)
         self.damping = float(damping)
@@ -254,6 +257,7 @@ class ControlLaw:
         self.obstacles = obstacles
         self.localisation = localisation
         self.delay = DelayLine(delay)
+        self.steering = steering
 
     def shape_and_damping(
         self, q: np.ndarray, v: np.ndarray, shape: Shape
@@ -283,6 +287,8 @@ class ControlLaw:
             obstacle = self.obstacles.term(q, alive)
             sensed = sensed + obstacle.u
         u += self.delay.push(sensed)
+        if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
+            u += self.steering.force(q, v, -s[:, None] * grad_s)
         if not alive.all():
             u[~alive] = 0.0
         return ControlOutput(u, s, grad_s, terms, target, obstacle, own is q)

@@ -30,6 +30,7 @@ from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
 from swarm_pymunk.laws.obstacles import ObstacleLaw, Surfaces
 from swarm_pymunk.laws.pairs import make_pair_forces
 from swarm_pymunk.laws.sensing import Sensor
+from swarm_pymunk.laws.steering import Steering, SteerParams
 from swarm_pymunk.results.metrics import coverage, edge_lengths, final_metrics
 from swarm_pymunk.results.result import Result
 from swarm_pymunk.robots.actuation import make_drive
@@ -245,7 +246,25 @@ def control_law(scenario: Scenario, setup: Setup) -> ControlLaw:
             compiled=control.backend == "numba",
         )
     own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
-    return ControlLaw(control.shape_gain, control.damping, pairs, obstacles, own, sensing.delay)
+    return ControlLaw(
+        control.shape_gain,
+        control.damping,
+        pairs,
+        obstacles,
+        own,
+        sensing.delay,
+        steering=steering(scenario),
+    )
+
+
+def steering(scenario: Scenario) -> Steering | None:
+    """The obstacle interaction's gyroscopic steering (`laws.steering`), or None."""
+    spec = scenario.control.obstacle
+    if spec is None or spec.steer is None:
+        return None
+    surfaces = Surfaces.from_scenario(scenario.obstacles, scenario.arena)
+    compiled = scenario.control.backend == "numba"
+    return Steering(SteerParams.from_spec(spec), surfaces, compiled, scenario.sensing.delay)
 
 
 def simulate(

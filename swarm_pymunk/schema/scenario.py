@@ -190,6 +190,24 @@ class Proximity(_PairLaw):
         return self.floor if self.floor is not None else self.band_width / 50.0
 
 
+class Steer(Model):
+    """Gyroscopic steering: F = gain · σ · w(d) · J v by the nearest sensed surface (F · v = 0)."""
+
+    gain: NonNegativeFloat = Field(
+        1.0, description="Turning rate at the surface, 1/s (w = 1 there, 0 at the range); >= 0."
+    )
+    direction: Literal["cw", "ccw", "local"] = Field(
+        "local",
+        description="ccw / cw: every robot turns its velocity that way; local: each robot "
+        "turns towards the side of the nearest surface point relative to its shape pull.",
+    )
+    hysteresis: number(ge=0, lt=1) = Field(
+        0.2,
+        description="local: a robot's side z = pull x (to the surface), in [-1, 1], must pass "
+        "-hysteresis before its direction flips; in [0, 1).",
+    )
+
+
 class ObstacleRepulsion(Model):
     """Sensed obstacles (issue 13): each obstacle or wall surface within range repels like eq. 4.
 
@@ -214,6 +232,10 @@ class ObstacleRepulsion(Model):
         None,
         description="d is clipped below this (clip events counted; inside a solid obstacle the "
         "push is the floor's, outward), m; default range/20.",
+    )
+
+    steer: Steer | None = Field(
+        None, description="Gyroscopic steering along sensed surfaces (does no work); null = off."
     )
 
     @property
