@@ -68,13 +68,15 @@ def by_hand(gain, direction, band, reach, q, v, pull, previous, centre, radius):
         p = math.hypot(*pull)
         z = (pull[0] / p) * (-ny) - (pull[1] / p) * (-nx)  # pull × (direction to the surface)
         sigma = previous if previous != 0 and previous * z >= -band else (1 if z >= 0 else -1)
-    w = (1 - (max(d, 0.0) / reach) ** 2) ** 2
+    x = min(max(d - reach / 2, 0.0) / (reach / 2), 1.0)  # 0 up to reach/2, 1 at the range
+    w = (1 - x * x) ** 2
     return -gain * sigma * w * v[1], gain * sigma * w * v[0], sigma
 
 
 @pytest.mark.parametrize("direction", ["ccw", "cw", "local"])
 def test_the_term_against_a_hand_computation_on_random_inputs(direction):
-    sc = scenario(obstacles=[CIRCLE], arena=None, steer={"gain": 1.7, "direction": direction})
+    steer = {"gain": 1.7, "direction": direction, "hysteresis": 0.2}
+    sc = scenario(obstacles=[CIRCLE], arena=None, steer=steer)
     p = st.SteerParams.from_spec(sc.control.obstacle)
     surfaces = Surfaces.from_scenario(sc.obstacles, sc.arena)
     q, v, pull, previous = random_state(400, seed=1)
@@ -243,3 +245,36 @@ def test_bad_steer_input_is_one_line_and_exit_2(case, tmp_path):
 
 
 ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+
+def test_pull_scaled_term_by_hand_and_its_power():
+    """`scale: pull`: F = gain σ w ‖k_s ∇f‖ J v / max(‖v‖, SLOW), still across v."""
+    sc = scenario(steer={"gain": 0.8, "scale": "pull", "direction": "ccw"})
+    surfaces = Surfaces.from_scenario(sc.obstacles, sc.arena)
+    p = st.SteerParams.from_spec(sc.control.obstacle)
+    q, v, pull, _ = random_state(3000, seed=8)
+    v[:300] *= 0.01  # some below SLOW, where the term is linear in v
+    for compiled in (False, True):
+        force = st.Steering(p, surfaces, compiled).force(q, v, pull)
+        rate = st.steer_term(p, surfaces, q, pull, np.zeros(len(q), np.int8)).rate
+        size = rate * np.hypot(*pull.T) / np.maximum(np.hypot(*v.T), st.SLOW)
+        assert np.allclose(force, np.column_stack([-size * v[:, 1], size * v[:, 0]]), rtol=1e-12)
+        power = np.einsum("ij,ij->i", force, v)
+        assert np.all(np.abs(power) <= 1e-15 * np.hypot(*force.T) * np.hypot(*v.T))
+        assert np.count_nonzero(force[:, 0]) > 300
+
+
+def test_the_atlas_takes_the_steering_gain_as_a_factor():
+    from swarm_pymunk.atlas.design import factors_for
+
+    sc = load_scenario(ROOT / "scenarios/physics/wall-in-the-way.yaml")
+    steer = {f.name: f for f in factors_for(sc, quick=True)}["steer"]
+    assert steer.key == "control.interactions.1.steer.gain"
+    assert 0.0 in steer.levels and steer.nominal == sc.control.obstacle.steer.gain
+    plain = load_scenario(
+        {
+            "robots": {"count": 3, "start": {"kind": "ring", "radius": 5.0}},
+            "shape": {"kind": "circle", "radius": 2.0},
+        }
+    )
+    assert "steer" not in {f.name for f in factors_for(plain, quick=True)}

@@ -100,6 +100,7 @@ FULL = {
     "delay": [0, 1, 2, 5, 10, 20, 50],
     "actuator_noise": [0.0, 0.03, 0.1, 0.3, 1.0, 3.0],
     "delta": [0.25, 0.5, 0.75, 1.25, 1.5, 2, 3, 5],
+    "steer": [0.0, 1.0, 2.0, 5.0, 10.0, 20.0],
 }
 """Ladders of the full atlas (multiples of the nominal for mass and δ)."""
 
@@ -113,6 +114,7 @@ QUICK = {
     "delay": [0, 2, 10, 50],
     "actuator_noise": [0.0, 0.1, 0.3, 1.0, 3.0],
     "delta": [0.25, 0.5, 1.5, 2, 3, 5],
+    "steer": [0.0, 2.0, 5.0, 10.0],
 }
 """Ladders of `--quick` (the same ranges, fewer levels)."""
 
@@ -201,6 +203,9 @@ def factors_for(scenario: Scenario, *, quick: bool = False) -> list[Factor]:  # 
     delta = _delta_factor(scenario, lad["delta"])
     if delta is not None:
         out.append(delta)
+    steer = _steer_factor(scenario, lad["steer"])
+    if steer is not None:
+        out.append(steer)
     return out
 
 
@@ -266,6 +271,23 @@ def _delta_factor(scenario: Scenario, factors: list[float]) -> Factor | None:
                 scale=ix.range,
                 note="collision-avoidance range of eq. 4 (the sensing range follows it "
                 "unless the file sets one)",
+            )
+    return None
+
+
+def _steer_factor(scenario: Scenario, gains: list[float]) -> Factor | None:
+    """The obstacle interaction's steering gain (0: off); None without that interaction."""
+    for i, ix in enumerate(scenario.control.interactions):
+        if ix.kind == "obstacle":
+            nominal = ix.steer.gain if ix.steer is not None else 0.0
+            return Factor(
+                "steer",
+                "obstacle steering gain (1/s)",
+                f"control.interactions.{i}.steer.gain",
+                _ladder(nominal, gains),
+                float(f"{nominal:.6g}"),
+                note="turning rate of the gyroscopic steering along sensed surfaces "
+                "(0: off; the direction is the file's, else local)",
             )
     return None
 

@@ -6,12 +6,16 @@ obstacle query of `obstacles`: centre to surface, signed) and ν_i that surface'
 normal there,
 
     F_i = gain · σ_i · w(d_i) · J v_i,   J v = (−v_y, v_x)   (v turned 90° counter-clockwise)
-    w(d) = (1 − (max(d, 0) / range)²)²  for d < range,  0 beyond   (C¹ at the range)
+    w(d) = 1 for d ≤ range/2,  (1 − x²)² with x = (2d − range)/range below the range,
+           0 from the range on                                     (C¹ everywhere)
 
-an acceleration, m/s² (gain in 1/s), added to eq. 3's u. F_i · v_i = 0 whatever σ and w, so
-the term changes no energy: dE/dt = −c Σ ‖v‖² as without it (eq. 8, Prop. 5.2). Near a
-surface it turns the velocity at the rate gain · w(d) (rad/s) without changing the speed,
-as the gyroscopic obstacle avoidance of Chang & Marsden.
+an acceleration, m/s² (gain in 1/s), added to eq. 3's u. With `scale: pull` the rate is
+gain · σ · w · ‖k_s ∇f‖ / max(‖v‖, SLOW) instead (gain a number): the shape pull's size,
+turned across the velocity, so that robots held at a top speed (whose velocity follows the
+force within a step) are turned as hard as they are pulled. Either way F_i · v_i = 0 whatever
+σ and w, so the term changes no energy: dE/dt = −c Σ ‖v‖² as without it (eq. 8, Prop. 5.2).
+Near a surface it turns the velocity without changing the speed, as the gyroscopic obstacle
+avoidance of Chang & Marsden (F = S v with S skew-symmetric).
 
 σ_i (the turning direction) is +1 (`ccw`: the velocity turns counter-clockwise), −1 (`cw`),
 or, `local`, chosen by each robot from what it senses: with p̂ the unit shape pull
@@ -20,7 +24,8 @@ or, `local`, chosen by each robot from what it senses: with p̂ the unit shape p
     z_i = p̂ × (−ν_i)  ∈ [−1, 1]  (> 0: the nearest point lies left of the pull)
 
 σ_i = sign(z_i) when robot i starts sensing a surface (+1 at z = 0); afterwards it flips
-only when σ_i z_i < −hysteresis, and it is forgotten (0) when no surface is within range.
+only when σ_i z_i < −hysteresis (never at the default 1), and it is forgotten (0) when no
+surface is within range.
 σ = sign(z) turns the velocity towards the side of the nearest point: a robot heading for a
 flat wall with the pull slanting along it turns against the pull's slant, away from where
 the pull alone slides it (the middle of a wall squarely in the way, the pull's local
@@ -36,6 +41,10 @@ import numpy as np
 from swarm_pymunk.laws import obstacles
 from swarm_pymunk.laws.obstacles import Surfaces
 
+PULL = 1
+"""SteerParams.scale of `pull` (F = gain · σ · w · ‖k_s ∇f‖ J v / ‖v‖); `velocity` is 0."""
+SLOW = 0.05
+"""m/s: below this speed a `pull`-scaled term is linear in v (‖v‖ is replaced by SLOW)."""
 LOCAL = 0
 """SteerParams.direction of `local`; `ccw` is +1, `cw` −1."""
 DIRECTIONS = {"ccw": 1, "cw": -1, "local": LOCAL}
@@ -55,6 +64,7 @@ class SteerParams(NamedTuple):
     direction: int
     hysteresis: float
     range: float
+    scale: int = 0
 
     @classmethod
     def from_spec(cls, spec: object) -> SteerParams:
@@ -65,6 +75,7 @@ class SteerParams(NamedTuple):
             direction=DIRECTIONS[steer.direction],
             hysteresis=float(steer.hysteresis),
             range=float(spec.range),
+            scale=PULL if steer.scale == "pull" else 0,
         )
 
 
@@ -81,8 +92,8 @@ class SteerTerm(NamedTuple):
 
 
 def weight(d: np.ndarray, reach: float) -> np.ndarray:
-    """w(d) (any shape): (1 − (max(d, 0)/reach)²)² below reach, 0 from reach on."""
-    x = np.maximum(d, 0.0) / reach
+    """w(d) (any shape): 1 to reach/2, then (1 − x²)², x = (2d − reach)/reach, 0 from reach."""
+    x = np.maximum(2.0 * d - reach, 0.0) / reach
     x = 1.0 - x * x
     return np.where(d < reach, x * x, 0.0)
 
@@ -178,9 +189,18 @@ class Steering:
         self.delay = DelayLine(delay)
 
     def force(self, q: np.ndarray, v: np.ndarray, pull: np.ndarray) -> np.ndarray:
-        """F (N, 2), m/s², for robots at q (N, 2) moving at v (N, 2) with shape pulls (N, 2)."""
+        """F (N, 2), m/s², for robots at q (N, 2) moving at v (N, 2), m/s.
+
+        `pull` (N, 2) is the shape term −k_s ∇f, m/s²: its side picks `local` directions and
+        its size scales `scale: pull`.
+        """
         if self.sigma is None or len(self.sigma) != len(q):
             self.sigma = np.zeros(len(q), dtype=np.int8)
         term = self._term(self.params, self.surfaces, q, pull, self.sigma)
         self.sigma = term.sigma
-        return turn(self.delay.push(term.rate), np.asarray(v, dtype=float))
+        rate = self.delay.push(term.rate)
+        v = np.asarray(v, dtype=float)
+        if self.params.scale == PULL:
+            speed = np.maximum(np.hypot(v[:, 0], v[:, 1]), SLOW)
+            rate = rate * np.hypot(pull[:, 0], pull[:, 1]) / speed
+        return turn(rate, v)

@@ -41,7 +41,7 @@ def _rates(d, normal, pull, previous, gain, direction, band, reach, rate, sigma)
                 s = p
             else:
                 s = 1 if z >= 0.0 else -1
-        x = max(best, 0.0) / reach
+        x = max(2.0 * best - reach, 0.0) / reach
         x = 1.0 - x * x
         sigma[i] = s
         rate[i] = gain * s * (x * x)

@@ -201,10 +201,16 @@ class Steer(Model):
         description="ccw / cw: every robot turns its velocity that way; local: each robot "
         "turns towards the side of the nearest surface point relative to its shape pull.",
     )
-    hysteresis: number(ge=0, lt=1) = Field(
-        0.2,
+    scale: Literal["velocity", "pull"] = Field(
+        "velocity",
+        description="velocity: F = gain · w · J v (gain in 1/s); pull: F = gain · w · ‖k_s ∇f‖ "
+        "J v / ‖v‖, the shape pull's size turned across the velocity (gain a number; for "
+        "robots at a top speed).",
+    )
+    hysteresis: number(ge=0, le=1) = Field(
+        1.0,
         description="local: a robot's side z = pull x (to the surface), in [-1, 1], must pass "
-        "-hysteresis before its direction flips; in [0, 1).",
+        "-hysteresis before its direction flips; in [0, 1] (1: never, while it senses a surface).",
     )
 
 
