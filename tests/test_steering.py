@@ -278,3 +278,47 @@ def test_the_atlas_takes_the_steering_gain_as_a_factor():
         }
     )
     assert "steer" not in {f.name for f in factors_for(plain, quick=True)}
+
+
+def test_diffdrive_steering_turns_the_offset_points_velocity(monkeypatch):
+    """Eq. 3 acts on diff-drive offset points: the term gets their ṗ (not the bodies' v)."""
+    from swarm_pymunk.robots import actuation
+
+    seen, calls = {}, []
+    controlled, force = actuation.DiffDrive.controlled, st.Steering.force
+
+    def spy_controlled(self, state):
+        seen["pv"], seen["v"] = out = controlled(self, state)
+        seen["body"] = state.v
+        return out
+
+    def spy_force(self, q, v, pull):
+        out = force(self, q, v, pull)
+        calls.append((np.array_equal(v, seen["v"]), np.abs(v - seen["body"]).max(), out, v))
+        return out
+
+    monkeypatch.setattr(actuation.DiffDrive, "controlled", spy_controlled)
+    monkeypatch.setattr(st.Steering, "force", spy_force)
+    wall = {"kind": "segment", "a": [1.0, -3.0], "b": [1.0, 3.0], "radius": 0.1}
+    sc = scenario(
+        obstacles=[wall],
+        arena=None,
+        steer={"gain": 1.0, "scale": "pull"},
+        duration=3.0,
+        robots={
+            "count": 2,
+            "radius": 0.2,
+            "model": {"kind": "diffdrive"},
+            "start": {"kind": "positions", "xy": [[-0.5, 1.0], [-0.5, -1.2]]},
+        },
+        shape={"kind": "circle", "center": [6.0, 0.0], "radius": 2.0},
+    )
+    simulate(sc)
+    assert calls and all(same for same, *_ in calls)
+    assert max(gap for _, gap, *_ in calls) > 1e-3  # ṗ = v + L ω n(θ) differs from v
+    steered = [(f, v) for *_, f, v in calls if np.abs(f).max() > 0]
+    assert len(steered) > 10
+    for f, v in steered:
+        assert np.all(
+            np.abs(np.einsum("ij,ij->i", f, v)) <= 1e-15 * np.hypot(*f.T) * np.hypot(*v.T)
+        )

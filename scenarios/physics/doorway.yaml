@@ -1,0 +1,33 @@
+# yaml-language-server: $schema=../../renders/scenario.schema.json
+# A wall with a doorway narrower than the swarm: 12 robots (r = 0.3 m) in a column at
+# x = -16 m, y from -9 to 9; a wall at x = -6 with a 3 m door (|y| < 1.5) between them and
+# the circle (radius 10, centre (12, 0)); repulsion within 2 m, the obstacle interaction
+# within 1.5 m with its steering on (local direction). Effect shown: what the steering does
+# NOT fix. The law alone funnels every robot through the door (12 of 12 on ∂S, 90 % by
+# 120 s, converged at 135 s; diff-drive: 90 % by 123 s, converged at 136 s); with the
+# steering on, robots that meet the wall beside the door are turned away from the door
+# (they cannot sense it 1.5 m away, and the pull slants along the wall exactly as it does
+# in a wall's lee), and only 4 of 12 (point) or 2 of 12 (diff-drive) reach ∂S in 200 s.
+# Without steering: --set control.interactions.1.steer=null.
+name: doorway
+seed: 3
+duration: 200.0
+control:
+  interactions:
+    - {kind: repulsion, range: 2.0, exponent: 4, cutoff: smooth}
+    - kind: obstacle
+      range: 1.5
+      steer: {gain: 1.0, scale: pull, direction: local}   # null: the law alone
+robots:
+  count: 12
+  radius: 0.3
+  start:
+    kind: positions
+    xy: [[-16.0, -9.0], [-16.0, -7.36], [-16.0, -5.73], [-16.0, -4.09], [-16.0, -2.45],
+             [-16.0, -0.82], [-16.0, 0.82], [-16.0, 2.45], [-16.0, 4.09], [-16.0, 5.73],
+             [-16.0, 7.36], [-16.0, 9.0]]
+shape: {kind: circle, center: [12.0, 0.0], radius: 10.0}
+obstacles:
+  - {kind: segment, a: [-6.0, -12.0], b: [-6.0, -1.5], radius: 0.15}
+  - {kind: segment, a: [-6.0, 1.5], b: [-6.0, 12.0], radius: 0.15}
+render: {speed: 8.0, trails: 20.0}
