@@ -52,6 +52,8 @@ PURE = (
     "results/penetration.py",
     "run/recorder.py",
     "laws/sensing.py",
+    "laws/steering.py",
+    "laws/steering_kernels.py",
     "run/starts.py",
     "run/state.py",
     "run/timeline.py",

@@ -248,16 +248,19 @@ ROOT = __import__("pathlib").Path(__file__).resolve().parents[1]
 
 
 def test_pull_scaled_term_by_hand_and_its_power():
-    """`scale: pull`: F = gain σ w ‖k_s ∇f‖ J v / max(‖v‖, SLOW), still across v."""
+    """`scale: pull`: F = gain σ w min(‖k_s ∇f‖, ‖rest of u‖) J v / max(‖v‖, SLOW), across v."""
     sc = scenario(steer={"gain": 0.8, "scale": "pull", "direction": "ccw"})
     surfaces = Surfaces.from_scenario(sc.obstacles, sc.arena)
     p = st.SteerParams.from_spec(sc.control.obstacle)
     q, v, pull, _ = random_state(3000, seed=8)
     v[:300] *= 0.01  # some below SLOW, where the term is linear in v
-    for compiled in (False, True):
-        force = st.Steering(p, surfaces, compiled).force(q, v, pull)
+    rest = np.random.default_rng(9).normal(size=q.shape) * 3  # the rest of u, m/s²
+    for compiled, command in ((False, None), (True, None), (False, rest), (True, rest)):
+        force = st.Steering(p, surfaces, compiled).force(q, v, pull, command)
         rate = st.steer_term(p, surfaces, q, pull, np.zeros(len(q), np.int8)).rate
-        size = rate * np.hypot(*pull.T) / np.maximum(np.hypot(*v.T), st.SLOW)
+        cap = np.hypot(*pull.T) if command is None else np.hypot(*command.T)
+        cap = np.minimum(cap, np.hypot(*pull.T))
+        size = rate * cap / np.maximum(np.hypot(*v.T), st.SLOW)
         assert np.allclose(force, np.column_stack([-size * v[:, 1], size * v[:, 0]]), rtol=1e-12)
         power = np.einsum("ij,ij->i", force, v)
         assert np.all(np.abs(power) <= 1e-15 * np.hypot(*force.T) * np.hypot(*v.T))
@@ -292,8 +295,8 @@ def test_diffdrive_steering_turns_the_offset_points_velocity(monkeypatch):
         seen["body"] = state.v
         return out
 
-    def spy_force(self, q, v, pull):
-        out = force(self, q, v, pull)
+    def spy_force(self, q, v, pull, command=None):
+        out = force(self, q, v, pull, command)
         calls.append((np.array_equal(v, seen["v"]), np.abs(v - seen["body"]).max(), out, v))
         return out
 

@@ -288,7 +288,7 @@ class ControlLaw:
             sensed = sensed + obstacle.u
         u += self.delay.push(sensed)
         if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
-            u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s)
+            u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)
         if not alive.all():
             u[~alive] = 0.0
         return ControlOutput(u, s, grad_s, terms, target, obstacle, own is q)

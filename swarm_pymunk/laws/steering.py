@@ -10,9 +10,11 @@ normal there,
            0 from the range on                                     (C¹ everywhere)
 
 an acceleration, m/s² (gain in 1/s), added to eq. 3's u. With `scale: pull` the rate is
-gain · σ · w · ‖k_s ∇f‖ / max(‖v‖, SLOW) instead (gain a number): the shape pull's size,
-turned across the velocity, so that robots held at a top speed (whose velocity follows the
-force within a step) are turned as hard as they are pulled. Either way F_i · v_i = 0 whatever
+gain · σ · w · min(‖k_s ∇f‖, ‖u_rest‖) / max(‖v‖, SLOW) instead (gain a number, u_rest the
+rest of u): the shape pull's size turned across the velocity, so that robots held at a top
+speed (whose velocity follows the force within a step) are turned as hard as they are
+pulled, but never harder than the net command (where pull and push balance, a larger turn
+would spin a robot on the spot and hold it there). Either way F_i · v_i = 0 whatever
 σ and w, so the term changes no energy: dE/dt = −c Σ ‖v‖² as without it (eq. 8, Prop. 5.2).
 Near a surface it turns the velocity without changing the speed, as the gyroscopic obstacle
 avoidance of Chang & Marsden (F = S v with S skew-symmetric).
@@ -188,11 +190,14 @@ class Steering:
         self.sigma: np.ndarray | None = None
         self.delay = DelayLine(delay)
 
-    def force(self, q: np.ndarray, v: np.ndarray, pull: np.ndarray) -> np.ndarray:
+    def force(
+        self, q: np.ndarray, v: np.ndarray, pull: np.ndarray, command: np.ndarray | None = None
+    ) -> np.ndarray:
         """F (N, 2), m/s², for robots at q (N, 2) moving at v (N, 2), m/s.
 
-        `pull` (N, 2) is the shape term −k_s ∇f, m/s²: its side picks `local` directions and
-        its size scales `scale: pull`.
+        `pull` (N, 2) is the shape term −k_s ∇f, m/s²: its side picks `local` directions;
+        `scale: pull` sizes the term by the smaller of ‖pull‖ and ‖command‖ (N, 2), the rest
+        of u (the pull alone when None).
         """
         if self.sigma is None or len(self.sigma) != len(q):
             self.sigma = np.zeros(len(q), dtype=np.int8)
@@ -202,5 +207,8 @@ class Steering:
         v = np.asarray(v, dtype=float)
         if self.params.scale == PULL:
             speed = np.maximum(np.hypot(v[:, 0], v[:, 1]), SLOW)
-            rate = rate * np.hypot(pull[:, 0], pull[:, 1]) / speed
+            size = np.hypot(pull[:, 0], pull[:, 1])
+            if command is not None:
+                size = np.minimum(size, np.hypot(command[:, 0], command[:, 1]))
+            rate = rate * size / speed
         return turn(rate, v)

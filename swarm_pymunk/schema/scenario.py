@@ -203,9 +203,9 @@ class Steer(Model):
     )
     scale: Literal["velocity", "pull"] = Field(
         "velocity",
-        description="velocity: F = gain · w · J v (gain in 1/s); pull: F = gain · w · ‖k_s ∇f‖ "
-        "J v / ‖v‖, the shape pull's size turned across the velocity (gain a number; for "
-        "robots at a top speed).",
+        description="velocity: F = gain · w · J v (gain in 1/s); pull: F = gain · w · "
+        "min(‖k_s ∇f‖, ‖rest of u‖) J v / ‖v‖, the shape pull's size (at most the rest of the "
+        "command's) turned across the velocity (gain a number; for robots at a top speed).",
     )
     hysteresis: number(ge=0, le=1) = Field(
         1.0,

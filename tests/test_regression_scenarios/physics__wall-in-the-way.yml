@@ -9,38 +9,38 @@ status: completed
 robots: 12
 removed: []
 metrics:
-  boundary_error_max: 9.248185128
-  boundary_error_mean: 6.025809496
+  boundary_error_max: 9.1857834
+  boundary_error_mean: 6.002116447
   contacts: 0
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.2535524463
+  coverage: 0.2712955972
   edges_kept: null
-  energy_final: 680.8788967
-  energy_increase_max: 0.05549583084
+  energy_final: 679.3033376
+  energy_increase_max: 0.04474349252
   exploration_kicks: 0
   final_time: 200.0
   max_edge_length: null
   max_penetration: 0.0
-  min_separation: 0.7562350408
+  min_separation: 0.7233261807
   n_alive: 12
   obstacle_clips: 0
   on_boundary_fraction: 0.3333333333
-  phi_S: 653.7363498
+  phi_S: 648.5639439
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.3457581553
+  spacing_cv: 0.4021997309
 positions:
-- [2.182283, -1.900642]
-- [2.794424, -3.90607]
-- [-6.878346, -3.755089]
-- [-6.888895, -2.615546]
-- [-6.87942, -1.551568]
-- [-6.887635, -0.508563]
-- [-6.887635, 0.508563]
-- [-6.87942, 1.551568]
-- [-6.888895, 2.615546]
-- [-6.878346, 3.755089]
-- [2.794424, 3.90607]
-- [2.182283, 1.900642]
+- [3.026341, -4.412872]
+- [2.313953, -2.48606]
+- [-6.895639, -3.324019]
+- [-6.877845, -2.299555]
+- [-6.871433, -1.348723]
+- [-6.884425, -0.45731]
+- [-6.884425, 0.45731]
+- [-6.871433, 1.348723]
+- [-6.877845, 2.299555]
+- [-6.895639, 3.324019]
+- [2.313953, 2.48606]
+- [3.026341, 4.412872]
