@@ -2,12 +2,14 @@
 # A wall with a doorway narrower than the swarm: 12 robots (r = 0.3 m) in a column at
 # x = -16 m, y from -9 to 9; a wall at x = -6 with a 3 m door (|y| < 1.5) between them and
 # the circle (radius 10, centre (12, 0)); repulsion within 2 m, the obstacle interaction
-# within 1.5 m with its steering on (local direction). Effect shown: what the steering does
-# NOT fix. The law alone funnels every robot through the door (12 of 12 on ∂S, 90 % by
-# 120 s, converged at 135 s; diff-drive: 90 % by 123 s, converged at 136 s); with the
-# steering on, robots that meet the wall beside the door are turned away from the door
-# (they cannot sense it 1.5 m away, and the pull slants along the wall exactly as it does
-# in a wall's lee), and only 4 of 12 (point) or 2 of 12 (diff-drive) reach ∂S in 200 s.
+# within 1.5 m with its steering on (local direction). Effect shown: the law funnels the
+# column along the wall and through the door two at a time, and the steering does not get
+# in its way. On ∂S at 200 s, point robots: 12 of 12 with it (90 % by 122.7 s, converged at
+# 137.5 s), 12 of 12 without (90 % by 120.1 s, converged at 134.6 s); diff-drive: 12 of 12
+# with (90 % by 152.9 s, converged at 174.5 s), 12 of 12 without (123.0 s, 136.1 s). The
+# steering turns robots that meet the wall beside the door away from it (they cannot sense
+# it 1.5 m away; the pull slants along the wall towards it as in a wall's lee), but where
+# the push balances the pull its turn is as small as the net force, and they slide back.
 # Without steering: --set control.interactions.1.steer=null.
 name: doorway
 seed: 3

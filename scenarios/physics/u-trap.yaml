@@ -7,8 +7,7 @@
 # or without the steering (they meet its bottom with less energy than the barrier at the
 # arms' ends: no force that does no work lifts them out). Of the six outside it, the law
 # alone brings 4 round the arms (4 of 12 on ∂S at 200 s, 33 %), the steering all 6 (6 of
-# 12, 50 %, half of the swarm by 100.5 s); diff-drive robots: 4 of 12 without, 6 of 12 with
-# (half by 194 s).
+# 12, 50 %, half of the swarm by 91.2 s); diff-drive robots: 4 of 12 with or without.
 # Without steering: --set control.interactions.1.steer=null.
 name: u-trap
 seed: 3

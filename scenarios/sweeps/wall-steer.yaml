@@ -3,7 +3,9 @@
 # column, a circle beyond the wall). Where the law alone fails (robots stand in the wall's
 # lee, a true local minimum) the steering turns robots that meet the wall with energy above
 # the barrier at its end towards that end; robots that meet it below the barrier stay
-# (E never increases). 4 × 2 × 2 seeds = 16 runs of 200 s simulated.
+# (E never increases). Measured, robots on ∂S at 200 s of 12 (seeds 0, 1), law alone ->
+# with steering: L = 4 m 8, 8 -> 8, 8; 7 m 6, 6 -> 6, 6; 10 m 2, 2 -> 2, 3; 13 m 0, 0 -> 2, 1.
+# 4 × 2 × 2 seeds = 16 runs of 200 s simulated (about 5 minutes on one core).
 #   swarm-pymunk sweep scenarios/sweeps/wall-steer.yaml --workers 2
 base: ../physics/wall-in-the-way.yaml
 parameters:
