@@ -42,9 +42,10 @@ import numpy as np
 
 from swarm_pymunk.laws import obstacles
 from swarm_pymunk.laws.obstacles import Surfaces
+from swarm_pymunk.robots.limits import DelayLine
 
 PULL = 1
-"""SteerParams.scale of `pull` (F = gain · σ · w · ‖k_s ∇f‖ J v / ‖v‖); `velocity` is 0."""
+"""SteerParams.scale of `pull` (F = gain σ w min(‖k_s ∇f‖, ‖u_rest‖) J v / ‖v‖); `velocity`: 0."""
 SLOW = 0.05
 """m/s: below this speed a `pull`-scaled term is linear in v (‖v‖ is replaced by SLOW)."""
 LOCAL = 0
@@ -56,10 +57,11 @@ class SteerParams(NamedTuple):
     """The steering term of one run (the names of the scenario's `steer` block).
 
     Attributes:
-        gain: turning rate at a surface, 1/s (≥ 0).
+        gain: ≥ 0; the turning rate at a surface, 1/s (`velocity`), or a number (`pull`).
         direction: +1 ccw, −1 cw, 0 local (`DIRECTIONS`).
-        hysteresis: the band of z a `local` choice survives, in [0, 1).
+        hysteresis: the band of z a `local` choice survives, in [0, 1] (1: it never flips).
         range: the obstacle interaction's range, m: w = 0 from there on.
+        scale: 0 velocity, `PULL` pull.
     """
 
     gain: float
@@ -181,8 +183,7 @@ class Steering:
     """
 
     def __init__(self, params: SteerParams, surfaces: Surfaces, compiled: bool, delay: int = 0):
-        from swarm_pymunk.laws import steering_kernels
-        from swarm_pymunk.robots.limits import DelayLine
+        from swarm_pymunk.laws import steering_kernels  # it imports this module
 
         self.params = params
         self.surfaces = surfaces
