@@ -68,9 +68,7 @@ class Stage:
 
     def __init__(self, scenario):
         setup = prepare(scenario, np.random.default_rng(scenario.seed))
-        self.law = control_law(
-            scenario, setup, compiled=scenario.control.backend == "numba"
-        )
+        self.law = control_law(scenario, setup, compiled=scenario.control.backend == "numba")
         self.drive = make_actuation(
             scenario,
             setup.masses,

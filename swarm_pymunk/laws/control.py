@@ -14,6 +14,7 @@ per run. q̂_i is robot i's own estimate of its position (q_i unless
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +24,9 @@ from swarm_pymunk.laws.pairs import PairForces, PairTerms
 from swarm_pymunk.laws.tick_kernels import shape_command
 from swarm_pymunk.robots.limits import DelayLine, self_estimate
 from swarm_pymunk.shapes.base import Shape
+
+if TYPE_CHECKING:
+    from swarm_pymunk.laws.steering_forces import Steering
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,6 +66,7 @@ class ControlLaw:
         obstacles: the sensed-obstacle term, or None.
         localisation: each robot's estimate of its own position (None: exact).
         delay: k ≥ 0, control ticks between sensing and acting.
+        steering: the gyroscopic steering around sensed surfaces (`steering`), or None.
     """
 
     def __init__(
@@ -72,6 +77,7 @@ class ControlLaw:
         obstacles: ObstacleForces | None = None,
         localisation: Localisation | None = None,
         delay: int = 0,
+        steering: Steering | None = None,
     ):
         self.shape_gain = float(shape_gain)
         self.damping = float(damping)
@@ -79,6 +85,7 @@ class ControlLaw:
         self.obstacles = obstacles
         self.localisation = localisation
         self.delay = DelayLine(delay)
+        self.steering = steering
 
     def shape_and_damping(
         self, q: np.ndarray, v: np.ndarray, shape: Shape
@@ -108,6 +115,8 @@ class ControlLaw:
             obstacle = self.obstacles.term(q, alive)
             sensed = sensed + obstacle.u
         u += self.delay.push(sensed)
+        if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
+            u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)
         if not alive.all():
             u[~alive] = 0.0
         return ControlOutput(u, s, grad_s, terms, target, obstacle, own is q)

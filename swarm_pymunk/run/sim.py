@@ -30,6 +30,8 @@ from swarm_pymunk.laws.obstacles import ObstacleLaw, Surfaces
 from swarm_pymunk.laws.pairs import make_pair_forces
 from swarm_pymunk.laws.potentials import PairLaws
 from swarm_pymunk.laws.sensing import Sensor
+from swarm_pymunk.laws.steering import SteerParams
+from swarm_pymunk.laws.steering_forces import Steering
 from swarm_pymunk.results.result import Result
 from swarm_pymunk.robots.actuation import make_actuation
 from swarm_pymunk.run.clock import Clock
@@ -142,7 +144,24 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
             compiled,
         )
     own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
-    return ControlLaw(control.shape_gain, control.damping, pairs, obstacles, own, sensing.delay)
+    return ControlLaw(
+        control.shape_gain,
+        control.damping,
+        pairs,
+        obstacles,
+        own,
+        sensing.delay,
+        steering=steering(scenario, compiled=compiled),
+    )
+
+
+def steering(scenario: Scenario, *, compiled: bool) -> Steering | None:
+    """The obstacle interaction's gyroscopic steering (`laws.steering`), or None."""
+    spec = scenario.control.obstacle
+    if spec is None or spec.steer is None:
+        return None
+    surfaces = Surfaces.from_scenario(scenario.obstacles, scenario.arena)
+    return Steering(SteerParams.from_spec(spec), surfaces, compiled, scenario.sensing.delay)
 
 
 def simulate(
