@@ -58,9 +58,6 @@ HEADLINE_METRICS = (
 )
 """The final metrics a run's summary shows: the command's lines, a notebook's table."""
 
-COVERAGE_RADIUS = 0.75
-"""`coverage` counts ∂S within this many times L/N of a robot (L: boundary length, N: robots)."""
-
 
 def nearest_neighbour_distances(q: np.ndarray) -> np.ndarray:
     """(N,) distance from each robot to its nearest neighbour, m (inf for a lone robot)."""
@@ -92,60 +89,97 @@ def edge_lengths(q: np.ndarray, edges: np.ndarray, alive: np.ndarray) -> np.ndar
     return np.hypot(*(q[e[:, 0]] - q[e[:, 1]]).T)
 
 
-def coverage(q: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    """Fraction of the boundary's length within COVERAGE_RADIUS · L / N of some robot.
+SHARE = 1.0
+"""Each robot on ∂S covers at most SHARE · L / N of it (L: boundary length, N: robots)."""
 
-    Exact on the sampled boundary (no sampling of its own): per chord, the stretch within
-    radius r of each robot is an interval of the chord's parameter (a quadratic inequality),
-    and the union of those intervals is measured. N robots spaced evenly along ∂S cover it
-    all (each reaches 0.75 L/N both ways: gaps up to 1.5 L/N are covered); robots bunched
-    on one half cover about half.
+
+def coverage(q: np.ndarray, a: np.ndarray, b: np.ndarray, tolerance: float) -> float:
+    """Fraction of ∂S's length covered by robots on it, each covering at most its share.
+
+    A robot within `tolerance` of the sampled ∂S covers the stretch of arc of length
+    SHARE · L / N centred on its nearest point of ∂S (along its own curve, wrapping round a
+    closed one); robots off ∂S cover nothing. So N robots spaced evenly along ∂S cover all
+    of it, half of them moved off it cover about half, and N robots bunched at one point
+    cover 1/N. Measured along the curve, a robot never covers more than its share (a disc
+    round it would also reach the far side of a thin stroke).
 
     Args:
         q: (N, 2) robot positions, m.
-        a: (M, 2) first ends of the chords of the sampled ∂S (`BoundaryCurves.a`), m.
+        a: (M, 2) first ends of the chords of the sampled ∂S (`BoundaryCurves.a`), m;
+            consecutive chords sharing an end form one curve.
         b: (M, 2) their other ends (`BoundaryCurves.b`), m.
+        tolerance: 'on ∂S': distance to the chords, m (`metrics.tolerance`).
 
     Returns:
         The covered fraction in [0, 1] (0 for no robot or no boundary).
     """
     q = np.asarray(q, dtype=float).reshape(-1, 2)
-    u = b - a
-    seg = np.hypot(u[:, 0], u[:, 1])
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    seg = np.hypot(*(b - a).T)
     length = float(seg.sum())
     if len(q) == 0 or length <= 0:
         return 0.0
-    r = COVERAGE_RADIUS * length / len(q)
+    chord, arc = _feet_on_curve(q, a, b, seg, tolerance)
+    if len(chord) == 0:
+        return 0.0
+    half = 0.5 * SHARE * length / len(q)
+    joint = 1e-9 * max(1.0, float(np.abs(a).max()))  # ends this close are one point, m
+    starts = np.flatnonzero(np.r_[True, np.hypot(*(a[1:] - b[:-1]).T) > joint])
+    ends = np.r_[starts[1:], len(a)]  # curve k: chords starts[k] .. ends[k] - 1
+    cum = np.r_[0.0, np.cumsum(seg)]
+    covered = 0.0
+    curve_of = np.searchsorted(starts, chord, side="right") - 1
+    for k in np.unique(curve_of):
+        s0, s1 = cum[starts[k]], cum[ends[k]]
+        closed = bool(np.hypot(*(a[starts[k]] - b[ends[k] - 1])) <= joint)
+        covered += _union_on_curve(arc[curve_of == k] - s0, half, s1 - s0, closed)
+    return min(covered / length, 1.0)
+
+
+def _feet_on_curve(
+    q: np.ndarray, a: np.ndarray, b: np.ndarray, seg: np.ndarray, tolerance: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """For the robots within `tolerance` of the chords: nearest chord (K,) and arc position (K,), m.
+
+    The arc position is the length of ∂S from the first chord of the whole sampling to the
+    foot of the perpendicular; only chords whose midpoint lies within tolerance + half a
+    chord of a robot are tried (the rest are farther than tolerance).
+    """
     mid = 0.5 * (a + b)
-    near = cKDTree(q).query_ball_point(mid, r + 0.5 * seg)
+    near = cKDTree(mid).query_ball_point(q, tolerance + 0.5 * float(seg.max()))
     counts = np.fromiter((len(x) for x in near), dtype=np.int64, count=len(near))
     if counts.sum() == 0:
-        return 0.0
-    si = np.repeat(np.arange(len(seg)), counts)
-    rj = np.concatenate([np.asarray(x, dtype=np.int64) for x in near if x])
-    # |a + t u − q|² <= r²  ⇔  A t² + 2 B t + C <= 0,  t in [0, 1]
-    A = seg[si] ** 2
-    w = a[si] - q[rj]
-    B = np.einsum("ij,ij->i", w, u[si])
-    C = np.einsum("ij,ij->i", w, w) - r * r
-    disc = B * B - A * C
-    ok = (disc >= 0) & (A > 0)
-    root = np.sqrt(np.where(ok, disc, 0.0))
-    t0 = np.clip((-B - root) / np.where(A > 0, A, 1.0), 0.0, 1.0)
-    t1 = np.clip((-B + root) / np.where(A > 0, A, 1.0), 0.0, 1.0)
-    ok &= t1 > t0
-    si, t0, t1 = si[ok], t0[ok], t1[ok]
-    # union per chord: offset each chord's parameter by 2·index so chords never merge
-    lo, hi = t0 + 2.0 * si, t1 + 2.0 * si
+        return np.zeros(0, dtype=np.int64), np.zeros(0)
+    rj = np.repeat(np.arange(len(q)), counts)
+    si = np.concatenate([np.asarray(x, dtype=np.int64) for x in near if x])
+    u = b[si] - a[si]
+    uu = np.einsum("ij,ij->i", u, u)
+    t = np.clip(np.einsum("ij,ij->i", q[rj] - a[si], u) / np.where(uu > 0, uu, 1.0), 0.0, 1.0)
+    d = np.hypot(*(a[si] + t[:, None] * u - q[rj]).T)
+    order = np.lexsort((d, rj))  # per robot, nearest chord first
+    first = order[np.r_[True, rj[order][1:] != rj[order][:-1]]]
+    first = first[d[first] <= tolerance]
+    cum = np.r_[0.0, np.cumsum(seg)]
+    return si[first], cum[si[first]] + t[first] * seg[si[first]]
+
+
+def _union_on_curve(s: np.ndarray, half: float, length: float, closed: bool) -> float:
+    """Length of the union of the arcs [s_i − half, s_i + half] on a curve of `length`, m.
+
+    s: (K,) arc positions in [0, length]; a closed curve wraps round, an open one clips.
+    """
+    if closed and 2.0 * half >= length:
+        return length
+    lo, hi = s - half, s + half
+    if closed:  # unroll: an arc past either end also appears shifted by one length
+        lo, hi = np.r_[lo, lo - length, lo + length], np.r_[hi, hi - length, hi + length]
+    lo, hi = np.clip(lo, 0.0, length), np.clip(hi, 0.0, length)
     order = np.argsort(lo, kind="stable")
-    lo, hi, si = lo[order], hi[order], si[order]
+    lo, hi = lo[order], hi[order]
     reach = np.maximum.accumulate(hi)
-    start = np.ones(len(lo), dtype=bool)
-    start[1:] = lo[1:] > reach[:-1]
-    g_lo = lo[start]
+    start = np.r_[True, lo[1:] > reach[:-1]]
     g_hi = np.maximum.reduceat(hi, np.flatnonzero(start))
-    covered = float(np.sum((g_hi - g_lo) * seg[si[start]]))
-    return min(covered / length, 1.0)
+    return float(np.sum(g_hi - lo[start]))
 
 
 def converged_time(

@@ -453,16 +453,18 @@ def _metrics(run: Run, recording: Recording) -> dict[str, Any]:
         tally=loop.tally,
         contacts=loop.world.contacts,
     )
-    metrics["coverage"] = coverage_of(setup.shapes[target], final[alive])
+    metrics["coverage"] = coverage_of(
+        setup.shapes[target], final[alive], scenario.metrics.tolerance
+    )
     return metrics
 
 
-def coverage_of(shape: Shape, q: np.ndarray) -> float:
-    """`metrics.coverage` of positions q (N, 2) on the sampled ∂S of `shape`."""
+def coverage_of(shape: Shape, q: np.ndarray, tolerance: float) -> float:
+    """`metrics.coverage` of positions q (N, 2) on the sampled ∂S of `shape`; tolerance, m."""
     from swarm_pymunk.shapes.distance import BoundaryCurves
 
     curves = shape.boundary_curves() or BoundaryCurves.of(shape)
-    return coverage(q, curves.a, curves.b)
+    return coverage(q, curves.a, curves.b, tolerance)
 
 
 def _progress_bar(scenario: Scenario, progress: bool) -> Any:

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 48.5
-  coverage: 0.91489633
+  coverage: 0.7755957819
   edges_kept: null
   energy_final: 2.485481754e-07
   energy_increase_max: 3.188991222

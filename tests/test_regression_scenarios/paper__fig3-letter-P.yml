@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.8448709994
+  coverage: 0.6909678941
   edges_kept: null
   energy_final: 0.1732143508
   energy_increase_max: 0.03355684395

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 11.8
-  coverage: 0.4273023325
+  coverage: 0.3509669854
   edges_kept: null
   energy_final: 9.437160879e-23
   energy_increase_max: 2.248079273

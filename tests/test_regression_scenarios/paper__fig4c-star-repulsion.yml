@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 44.5
-  coverage: 0.538834775
+  coverage: 0.5220507833
   edges_kept: null
   energy_final: 1.221074182e-07
   energy_increase_max: 2.247817618

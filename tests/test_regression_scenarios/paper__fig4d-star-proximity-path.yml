@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 12.4
-  coverage: 0.4672093222
+  coverage: 0.3953866883
   edges_kept: 1.0
   energy_final: 0.03017017647
   energy_increase_max: 2.248079273

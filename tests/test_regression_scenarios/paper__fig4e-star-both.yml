@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 44.8
-  coverage: 0.5383566304
+  coverage: 0.5247384901
   edges_kept: 1.0
   energy_final: 0.01092700749
   energy_increase_max: 2.247817618

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9159971144
+  coverage: 0.7100549091
   edges_kept: null
   energy_final: 0.5313072312
   energy_increase_max: 0.01240247231

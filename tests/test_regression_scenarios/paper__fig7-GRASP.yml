@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.5885332471
+  coverage: 0.3025601607
   edges_kept: null
   energy_final: 15.84187119
   energy_increase_max: 137.5772001

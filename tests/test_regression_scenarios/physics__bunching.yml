@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 590
   converged_time: null
-  coverage: 0.2506896647
+  coverage: 0.1751378069
   edges_kept: null
   energy_final: 12.78615368
   energy_increase_max: 0.0

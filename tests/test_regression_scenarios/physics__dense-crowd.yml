@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 5778
   converged_time: null
-  coverage: 0.2354294136
+  coverage: 0.192
   edges_kept: null
   energy_final: 91.34375804
   energy_increase_max: 0.0

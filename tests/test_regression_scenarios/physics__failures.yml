@@ -25,7 +25,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 67.3
-  coverage: 0.9861694389
+  coverage: 0.9206232324
   edges_kept: null
   energy_final: 0.122445658
   energy_increase_max: 2.109238213e-05

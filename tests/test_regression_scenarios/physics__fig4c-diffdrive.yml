@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 67.5
-  coverage: 0.539453746
+  coverage: 0.5164140841
   edges_kept: null
   energy_final: 2.941581904e-28
   energy_increase_max: 0.3731987797

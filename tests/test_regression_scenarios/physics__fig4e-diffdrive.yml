@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 68.8
-  coverage: 0.5394155481
+  coverage: 0.5180579119
   edges_kept: 1.0
   energy_final: 0.06803809443
   energy_increase_max: 0.2497027749

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.4921027764
+  coverage: 0.3406346552
   edges_kept: null
   energy_final: 8.449790108
   energy_increase_max: 0.0

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.4908564665
+  coverage: 0.133681331
   edges_kept: null
   energy_final: 11.47335503
   energy_increase_max: 0.0

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 68
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.7867122568
+  coverage: 0.6839857236
   edges_kept: null
   energy_final: 55.59839886
   energy_increase_max: 0.0

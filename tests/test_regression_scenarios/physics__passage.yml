@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 15
   converged_time: null
-  coverage: 0.4537545975
+  coverage: 0.4285883285
   edges_kept: null
   energy_final: 0.02615166227
   energy_increase_max: 0.0007808818618

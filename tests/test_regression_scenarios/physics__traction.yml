@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 44.8
-  coverage: 0.9840206793
+  coverage: 0.8365418942
   edges_kept: null
   energy_final: 5.52099975e-19
   energy_increase_max: 1.087692094

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 166.1
-  coverage: 0.513580289
+  coverage: 0.4884056153
   edges_kept: null
   energy_final: 8.457185068e-18
   energy_increase_max: 0.01947689944

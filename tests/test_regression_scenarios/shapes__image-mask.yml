@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.6428500397
+  coverage: 0.4262778884
   edges_kept: null
   energy_final: 25.42083937
   energy_increase_max: 0.0

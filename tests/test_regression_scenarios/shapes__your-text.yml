@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9175904677
+  coverage: 0.6274263501
   edges_kept: null
   energy_final: 2.042197183
   energy_increase_max: 0.007503493129

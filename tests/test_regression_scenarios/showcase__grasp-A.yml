@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9505480388
+  coverage: 0.6810962506
   edges_kept: null
   energy_final: 6.114297326
   energy_increase_max: 87.66831586

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9512006071
+  coverage: 0.740798731
   edges_kept: null
   energy_final: 5.767870025
   energy_increase_max: 21.68832056

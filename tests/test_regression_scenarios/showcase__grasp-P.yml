@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9755537318
+  coverage: 0.7590602788
   edges_kept: null
   energy_final: 6.177215529
   energy_increase_max: 79.12927066

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9942698837
+  coverage: 0.8086574436
   edges_kept: null
   energy_final: 3.586529646
   energy_increase_max: 34.9351272

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.9685938217
+  coverage: 0.7837898511
   edges_kept: null
   energy_final: 7.378516028
   energy_increase_max: 0.8427881609
