@@ -30,19 +30,26 @@ def assumption_report(scenario: Scenario) -> tuple[list[str], list[str]]:
             f"sensing.range = {scenario.sensing_range} m is below an interaction range: "
             "robots cannot sense every neighbour the law needs"
         )
+    from swarm_pymunk.laws.autorange import is_auto_law, spacing_line
     from swarm_pymunk.shapes.build import scenario_shapes
     from swarm_pymunk.shapes.capacity import assess
 
+    n = scenario.robots.count
+    auto = rep is not None and is_auto_law(rep, scenario)
     for k, shape in enumerate(scenario_shapes(scenario)):
         label = "shape" if k == 0 else f"schedule.{k - 1}.shape"
-        try:
-            report = assess(shape, delta=delta, epsilon=eps, n_robots=scenario.robots.count)
+        try:  # the auto law is sized by its own rule, not assumption 1's circles of radius δ
+            report = assess(shape, delta=delta, epsilon=eps, n_robots=None if auto else n)
         except ValueError as exc:  # e.g. a zero set too thin for the sampling grid
             lines.append(f"{label}: capacity not assessed: {exc}")
             problems.append(f"{label}: capacity and the §4.1 assumptions not assessed: {exc}")
             continue
         lines += [f"{label}: {line}" for line in report.lines()]
         problems += [f"{label}: {w}" for w in report.warnings()]
+        if auto:
+            line, warn = spacing_line(shape, float(delta), n)
+            lines.append(f"{label}: {line}")
+            problems += [f"{label}: {warn}"] if warn else []
     return lines, problems
 
 

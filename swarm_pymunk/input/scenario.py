@@ -227,6 +227,9 @@ def _resolve_auto(scenario: Scenario, data: Any, lines: Lines, source: str) -> S
     given = {i: set(ix) for i, ix in enumerate(raw) if isinstance(ix, dict)}
     try:
         return resolve_auto(scenario, given)
+    except ScenarioError as exc:  # a target that cannot be built: under its own key
+        at = line_of(lines, tuple(int(k) if k.isdigit() else k for k in exc.path.split(".")))
+        raise ScenarioError(exc.path, exc.message, at, source) from None
     except ValueError as exc:
         path = ("control", "interactions")
         raise ScenarioError(dotted(path), str(exc), line_of(lines, path), source) from None

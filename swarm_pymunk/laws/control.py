@@ -78,13 +78,14 @@ class RepulsionLaw:
         return mag, int(np.count_nonzero(clipped))
 
     def potential(self, r: np.ndarray) -> np.ndarray:
-        """g(r) for pairs with r < δ (P,), with the same clipping as the force."""
+        """g(r) for pairs with r < δ (P,): −dg/dr is `magnitude` (linear below the floor)."""
         k, d = self.exponent, self.range
         rc = np.maximum(r, self.floor)
         g = self.gain * rc ** (-k)
         if self.smooth:
             g = g - self.gain * d ** (-k) + self.gain * k * d ** (-k - 1) * (rc - d)
-        return g
+        # below the floor the force is the floor's, constant: the potential grows linearly
+        return g + self.magnitude(np.asarray([self.floor]))[0][0] * np.maximum(self.floor - r, 0.0)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

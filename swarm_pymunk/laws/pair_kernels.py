@@ -374,10 +374,13 @@ def _pair_range(
                 if d2 < min_d2:
                     min_d2 = d2
                 if want_energy and j > i and d2 < delta * delta:
-                    rc = max(math.sqrt(d2), floor1)
+                    r0 = math.sqrt(d2)
+                    rc = max(r0, floor1)
                     g = gain1 * _ipow(1.0 / rc, k1)
                     if smooth1:
                         g = g - value1 + slope1 * (rc - delta)
+                    if r0 < floor1:  # the floor's constant force: a linear potential
+                        g += (gain1 * k1 * _ipow(1.0 / floor1, k1 + 1) - slope1) * (floor1 - r0)
                     energy += g
                 seen, rx, ry = _sense(rx, ry, i, j, sensing)
                 if not seen:

@@ -139,10 +139,33 @@ def _missing_message(missing: list[str], font: str) -> str:
         hint = f"use shape.font: {others[0]!r}{more}"
     else:
         hint = (
-            "no installed font has them: install one that does (e.g. Noto Sans CJK for "
-            "Chinese or Japanese) and give its family name or .ttf path as shape.font"
+            f"no installed font has them: install one that does (e.g. {_font_for(missing[0])}) "
+            "and give its family name or .ttf path as shape.font"
         )
     return f"font {font!r} has no glyph for {shown}: {hint}"
+
+
+_SCRIPT_FONTS = (  # (first, last code point, a font that has outlines for them)
+    (0x1F000, 0x1FAFF, "Noto Emoji, the monochrome one: colour emoji fonts have no outlines"),
+    (0x2600, 0x27BF, "Noto Emoji, the monochrome one: colour emoji fonts have no outlines"),
+    (0x1100, 0x11FF, "Noto Sans CJK KR for Korean"),
+    (0xAC00, 0xD7AF, "Noto Sans CJK KR for Korean"),
+    (0x3040, 0x30FF, "Noto Sans CJK JP for Japanese"),
+    (0x2E80, 0x9FFF, "Noto Sans CJK SC for Chinese or Japanese"),
+    (0x0590, 0x05FF, "Noto Sans Hebrew"),
+    (0x0600, 0x06FF, "Noto Sans Arabic"),
+    (0x0900, 0x097F, "Noto Sans Devanagari"),
+    (0x0E00, 0x0E7F, "Noto Sans Thai"),
+)
+
+
+def _font_for(char: str) -> str:
+    """A font family that has an outline for `char`, for the hint of a missing glyph."""
+    code = ord(char)
+    for first, last, font in _SCRIPT_FONTS:
+        if first <= code <= last:
+            return font
+    return f"Noto Sans, which covers most scripts, for U+{code:04X}"
 
 
 def _flush(parts: list[np.ndarray], out: list[np.ndarray]) -> None:
