@@ -16,3 +16,4 @@ physics:
 robots:
   mass: {mean: 2.0, spread: 1.5}
   nominal_mass: 1.0
+render: {speed: 10.0, trails: 20.0, color_by: mass}   # final.png: each robot coloured by its true mass

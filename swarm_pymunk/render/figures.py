@@ -5,6 +5,7 @@ figure), so that a metre is a known number of points: robots are drawn at their 
 or at `_MIN_ROBOT_PT` where that is larger, and stay visible at any N.
 """
 
+# long: final.png's layout, layers and legend belong together (marks.py has the robots' marks)
 from __future__ import annotations
 
 import math
@@ -25,6 +26,15 @@ from swarm_pymunk.render.data import (
 )
 from swarm_pymunk.render.layers import Ranges, stretch
 from swarm_pymunk.render.layout import MAX_ASPECT, MIN_ASPECT
+from swarm_pymunk.render.marks import (
+    COLOR_LABELS,
+    HEADING_MIN_PT,
+    REMOVED,
+    color_values,
+    draw_headings,
+    draw_removed,
+    removed_positions,
+)
 from swarm_pymunk.render.metrics_figure import metrics_figure, render_metrics
 from swarm_pymunk.render.mplfig import new_figure, save_png
 from swarm_pymunk.render.static import boundary_lines
@@ -34,10 +44,12 @@ from swarm_pymunk.shapes.base import boundary_distance
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.cm import ScalarMappable
     from matplotlib.figure import Figure
 
     from swarm_pymunk.results.result import Result
     from swarm_pymunk.schema.scenario import Obstacle, Scenario
+    from swarm_pymunk.shapes.base import Shape
 
 __all__ = ["final_figure", "metrics_figure", "render_final", "render_metrics"]
 
@@ -50,6 +62,9 @@ _MARGIN = (0.72, 0.25, 0.5, 0.62)  # in: left, right, bottom, top (title and sub
 _LEGEND_ROW, _LEGEND_COL = 0.2, 1.75  # in
 _MIN_ROBOT_PT = (2.0, 3.5)  # pt: smallest drawn robot diameter, in a crowd and otherwise
 _MAX_RINGS = 200  # δ circles are drawn for at most this many robots unless asked for
+MIN_WIDTH_PX = 1200
+"""final.png is at least this many pixels wide (the dpi is raised for a narrow scene)."""
+_BAR_IN = 0.95  # in: room right of the axes for the colour bar of `render.color_by`
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,14 +79,18 @@ class _Frame:
     legend_cols: int
 
 
-def _layout(scene: Box, n_handles: int) -> _Frame:
-    """Size the axes to the scene's aspect (clamped), the legend in rows above them."""
+def _layout(scene: Box, n_handles: int, bar: bool = False) -> _Frame:
+    """Size the axes to the scene's aspect (clamped), the legend in rows above them.
+
+    `bar`: leave room on the right for a colour bar.
+    """
     x0, y0, x1, y1 = scene
     aspect = min(max((x1 - x0) / (y1 - y0), MIN_ASPECT), MAX_ASPECT)
     w, h = math.sqrt(_AXES_AREA * aspect), math.sqrt(_AXES_AREA / aspect)
     k = min(1.0, 11.0 / w, 8.0 / h)
     w, h = w * k, h * k
     left, right, bottom, top = _MARGIN
+    right += _BAR_IN if bar else 0.0
     fig_w = left + w + right
     cols = int(min(max((fig_w - left) // _LEGEND_COL, 2), 4))
     legend_h = _LEGEND_ROW * math.ceil(n_handles / cols) + 0.1
@@ -147,15 +166,25 @@ def final_figure(result: Result, *, dpi: float = 110.0, trajectories: bool = Tru
     scenario, shapes = result.scenario, ShapeCache(result.scenario)
     end = _end_state(result, shapes)
     handles = _handles(result, end)
-    frame = _layout(pad_box(scene_bounds(result, shapes), 0.03), len(handles))
-    fig, _ = new_figure(*frame.size, dpi)
+    color_by = getattr(scenario.render, "color_by", None)
+    frame = _layout(pad_box(scene_bounds(result, shapes), 0.03), len(handles), color_by is not None)
+    fig, _ = new_figure(*frame.size, max(dpi, MIN_WIDTH_PX / frame.size[0]))
     ax = fig.add_axes(frame.rect)
     _draw_targets(ax, shapes, shape_indices(result), end)
     _draw_world(ax, scenario)
     _draw_paths(ax, result, end, trajectories)
     _draw_graph(ax, result, end)
     _draw_rings(ax, result, end)
-    _draw_robots(ax, result, end, frame.pt_per_m)
+    mapped = _draw_robots(ax, result, end, frame.pt_per_m, shapes[end.last], color_by)
+    draw_removed(ax, removed_positions(result))
+    if mapped is not None:
+        left, bottom, width, height = frame.rect
+        cax = fig.add_axes(
+            (left + width + 0.12 / frame.size[0], bottom, 0.14 / frame.size[0], height)
+        )
+        bar = fig.colorbar(mapped, cax=cax)
+        bar.set_label(COLOR_LABELS[color_by], fontsize=8)
+        bar.ax.tick_params(labelsize=7)
     x0, y0, x1, y1 = frame.box
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
@@ -178,15 +207,19 @@ def final_figure(result: Result, *, dpi: float = 110.0, trajectories: bool = Tru
 def _draw_targets(ax: Axes, shapes: ShapeCache, idx: np.ndarray, end: _End) -> None:
     """The final target in black; with a schedule, the one before it faint and dashed.
 
-    In a crowd (more than 200 robots) ∂S is drawn over the robots, thinner: it would
-    vanish under them.
+    ∂S lies over the trajectories with a white edge, so that no number of paths hides it; in
+    a crowd (more than 200 robots) it is drawn over the robots too, thinner.
     """
+    import matplotlib.patheffects as pe
+
     if end.first > 0:
         for line in boundary_lines(shapes[int(idx[end.first - 1])]):
             ax.plot(*line.T, color="0.72", lw=0.9, ls="--", zorder=1)
     crowd = len(end.ok) > MAX_TRAILS
+    lw = 0.8 if crowd else 1.6
+    halo = [pe.withStroke(linewidth=lw + 1.6, foreground="white")]
     for line in boundary_lines(shapes[end.last]):
-        ax.plot(*line.T, color="black", lw=0.8 if crowd else 1.6, zorder=7 if crowd else 2)
+        ax.plot(*line.T, color="black", lw=lw, zorder=7 if crowd else 4.5, path_effects=halo)
 
 
 def _draw_paths(ax: Axes, result: Result, end: _End, trajectories: bool) -> None:
@@ -197,7 +230,7 @@ def _draw_paths(ax: Axes, result: Result, end: _End, trajectories: bool) -> None
 
     n = int(result.positions.shape[1])
     ids = trail_subset(n, MAX_TRAILS)
-    alpha = 1.0 if ids.size <= 60 else math.sqrt(60.0 / ids.size)
+    alpha = 0.55 * (1.0 if ids.size <= 60 else math.sqrt(60.0 / ids.size))
     final = np.asarray(result.positions[-1], dtype=float)
     if trajectories:
         frames = len(result.positions) - end.first
@@ -209,7 +242,7 @@ def _draw_paths(ax: Axes, result: Result, end: _End, trajectories: bool) -> None
             p = p[np.isfinite(p).all(axis=1)]
             paths.append(np.vstack([p, final[i][None]]) if end.ok[i] else p)
         lw = 0.7 if n <= MAX_TRAILS else 0.5
-        lines = LineCollection([p for p in paths if len(p) > 1], colors="0.35", linewidths=lw)
+        lines = LineCollection([p for p in paths if len(p) > 1], colors="0.45", linewidths=lw)
         lines.set_alpha(alpha)
         lines.set_zorder(3)
         ax.add_collection(lines)
@@ -276,31 +309,39 @@ def _min_robot_pt(n: int) -> float:
     return min(max(0.6 * spacing, lo), hi)
 
 
-def _draw_robots(ax: Axes, result: Result, end: _End, pt_per_m: float) -> None:
-    """Final robots: true diameter in points, at least `_min_robot_pt`."""
+def _draw_robots(
+    ax: Axes, result: Result, end: _End, pt_per_m: float, shape: Shape, color_by: str | None
+) -> ScalarMappable | None:
+    """Final robots; returns the colour mapping for the bar, if any.
+
+    True diameter in points, at least `_min_robot_pt` (HEADING_MIN_PT when headings are
+    drawn); blue on ∂S and orange off it, or coloured by `color_by` (off ∂S then ringed in
+    orange).
+    """
     if not len(end.q):
-        return
-    d_pt = np.maximum(2 * robot_radii(result)[end.ok] * pt_per_m, _min_robot_pt(len(end.q)))
-    colours = np.where(end.on[:, None], _BLUE, _ORANGE)
-    edge = 0.4 if float(np.median(d_pt)) >= 6.0 else 0.0
-    ax.scatter(*end.q.T, s=d_pt**2, c=colours, edgecolors="black", linewidths=edge, zorder=6)
+        return None
     headings = robot_headings(result)
-    if edge and headings is not None:
-        _draw_heading_ticks(ax, end, np.asarray(headings[-1], dtype=float)[end.ok], d_pt, pt_per_m)
-
-
-def _draw_heading_ticks(
-    ax: Axes, end: _End, theta: np.ndarray, d_pt: np.ndarray, pt_per_m: float
-) -> None:
-    """A tick from each final robot's centre along its heading θ (M,) to 1.6 drawn radii."""
-    from matplotlib.collections import LineCollection
-
-    ok = np.isfinite(theta)
-    reach = (0.8 * d_pt[ok] / pt_per_m)[:, None] * np.column_stack(
-        [np.cos(theta[ok]), np.sin(theta[ok])]
-    )
-    segments = np.stack([end.q[ok], end.q[ok] + reach], axis=1)
-    ax.add_collection(LineCollection(segments, colors="black", linewidths=0.8, zorder=7))
+    least = _min_robot_pt(len(end.q))
+    if headings is not None:
+        least = max(least, HEADING_MIN_PT)
+    d_pt = np.maximum(2 * robot_radii(result)[end.ok] * pt_per_m, least)
+    edge = 0.4 if float(np.median(d_pt)) >= 6.0 else 0.0
+    mapped = None
+    if color_by is None:
+        colours = np.where(end.on[:, None], _BLUE, _ORANGE)
+        ax.scatter(*end.q.T, s=d_pt**2, c=colours, edgecolors="black", linewidths=edge, zorder=6)
+    else:
+        values = color_values(result, color_by, end.ok, shape)
+        edges = np.where(end.on[:, None], np.zeros(3), _ORANGE)
+        widths = np.where(end.on, edge, 1.3)
+        mapped = ax.scatter(
+            *end.q.T, s=d_pt**2, c=values, cmap="viridis", edgecolors=edges, linewidths=widths,
+            zorder=6,
+        )  # fmt: skip
+    if headings is not None:
+        theta = np.asarray(headings[-1], dtype=float)[end.ok]
+        draw_headings(ax, end.q, theta, d_pt, pt_per_m)
+    return mapped
 
 
 def _handles(result: Result, end: _End) -> list:
@@ -312,11 +353,26 @@ def _handles(result: Result, end: _End) -> list:
     at = "start" if end.first == 0 else f"at switch, t = {result.times[end.first]:.3g} s"
     handles = [
         Line2D([], [], ls="none", marker="x", color="black", label=at + of),
-        Line2D([], [], color="0.35", lw=0.8, label="trajectory" + of),
-        Line2D([], [], ls="none", marker="o", mfc=_BLUE, mec="black", label="on ∂S"),
-        Line2D([], [], ls="none", marker="o", mfc=_ORANGE, mec="black", label="off ∂S"),
-        Line2D([], [], color="black", lw=1.6, label="∂S"),
+        Line2D([], [], color="0.45", lw=0.8, alpha=0.6, label="trajectory" + of),
     ]
+    if getattr(result.scenario.render, "color_by", None) is None:
+        handles += [
+            Line2D([], [], ls="none", marker="o", mfc=_BLUE, mec="black", label="on ∂S"),
+            Line2D([], [], ls="none", marker="o", mfc=_ORANGE, mec="black", label="off ∂S"),
+        ]
+    else:
+        handles.append(
+            Line2D([], [], ls="none", marker="o", mfc="white", mec=_ORANGE, mew=1.3, label="off ∂S")
+        )
+    handles.append(Line2D([], [], color="black", lw=1.6, label="∂S"))
+    if robot_headings(result) is not None:
+        handles.append(Line2D([], [], color="black", lw=1.5, label="heading (centre to rim)"))
+    if not np.asarray(result.alive[-1], dtype=bool).all():
+        handles.append(
+            Line2D(
+                [], [], ls="none", marker="x", color=REMOVED, mew=1.4, label="removed (last seen)"
+            )
+        )
     if end.first > 0:
         handles.append(Line2D([], [], color="0.72", lw=0.9, ls="--", label="previous target"))
     r = _ring_radius(result)

@@ -20,6 +20,10 @@ if TYPE_CHECKING:
     from swarm_pymunk.results.result import Result
 
 _UP, _DOWN = "#d62728", "#1f77b4"  # markers of the cutoff's steps up and down
+_SIZE = (13.0, 6.5)  # in: four panels, each with its legend on its right
+MIN_WIDTH_PX = 1200
+"""metrics.png is at least this many pixels wide."""
+_LEGEND = dict(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, borderaxespad=0.0)
 
 
 def render_metrics(result: Result, path: str | os.PathLike[str], *, dpi: float = 100.0) -> Path:
@@ -28,7 +32,7 @@ def render_metrics(result: Result, path: str | os.PathLike[str], *, dpi: float =
     Args:
         result: the run (only read).
         path: output .png.
-        dpi: resolution; the figure is 9 × 6 in.
+        dpi: resolution (raised so that the 13 × 6.5 in figure is MIN_WIDTH_PX wide).
 
     Returns:
         The path written.
@@ -48,13 +52,13 @@ def metrics_figure(result: Result, *, dpi: float = 100.0) -> Figure:
 
     Args:
         result: the run (only read).
-        dpi: resolution; the figure is 9 × 6 in.
+        dpi: resolution (raised so that the 13 × 6.5 in figure is MIN_WIDTH_PX wide).
     """
     scenario = result.scenario
     t = np.asarray(result.times, dtype=float)
     series = dict(result.series or {})
     _fill_missing(result, series)
-    fig, _ = new_figure(9.0, 6.0, dpi)
+    fig, _ = new_figure(*_SIZE, max(dpi, MIN_WIDTH_PX / _SIZE[0]))
     axes = fig.subplots(2, 2, sharex=True)
     tol = scenario.metrics.tolerance
     r = robot_radii(result)
@@ -117,7 +121,7 @@ def _panel(
     if log and _wants_log(np.concatenate(drawn)):
         ax.set_yscale("log")
     if len(lines) > 1 or ref is not None:
-        ax.legend(fontsize=8, loc="best")
+        ax.legend(fontsize=7, **_LEGEND)  # beside the panel, never on the data
     ax.grid(alpha=0.3, which="both")
 
 
@@ -132,9 +136,9 @@ def _energy_panel(
     smooth = e - steps
     ax.set_title("energy E (eq. 8), hard cutoff", fontsize=10)
     ax.set_ylabel("E")
-    ax.plot(t, e, color="C2", lw=0.8, alpha=0.45, label="E, with steps where pairs cross a cutoff")
+    ax.plot(t, e, color="C2", lw=0.8, alpha=0.45, label="E, with steps where\npairs cross a cutoff")
     ax.plot(
-        t, smooth, color="C2", lw=1.4, label="E − steps: continuous (Prop. 5.2: non-increasing)"
+        t, smooth, color="C2", lw=1.4, label="E − steps: continuous\n(Prop. 5.2: non-increasing)"
     )
     jump = np.diff(steps)
     rug = ax.get_xaxis_transform()  # x in data, y in axes fractions: ticks along the bottom
@@ -147,16 +151,21 @@ def _energy_panel(
             ax.plot(at, np.full(at.size, y), label=label, **style)
     if _wants_log(np.concatenate([e, smooth])):
         ax.set_yscale("log")
-    ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 0.08))
+    ax.legend(fontsize=7, **_LEGEND)
     ax.grid(alpha=0.3, which="both")
 
 
 def _wants_log(y: np.ndarray) -> bool:
-    """True when the positive, finite values span more than two decades."""
+    """True when the positive, finite values span more than a decade (and are most of them).
+
+    Zeros and negatives (a few at most) are left out of a log axis rather than forcing a
+    linear one that flattens the rest.
+    """
     y = y[np.isfinite(y)]
-    if y.size == 0 or np.any(y <= 0):
+    pos = y[y > 0]
+    if pos.size < 2 or pos.size < 0.9 * y.size:
         return False
-    return float(y.max() / y.min()) > 100.0
+    return float(pos.max() / pos.min()) > 10.0
 
 
 def _fill_missing(result: Result, series: dict[str, np.ndarray]) -> None:

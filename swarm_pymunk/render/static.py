@@ -28,22 +28,36 @@ _DPI = 100.0
 def close_polyline(line: np.ndarray) -> np.ndarray:
     """Append the first point when a sampled loop stops one step short of it.
 
-    Analytic boundaries are sampled without repeating the first point; contoured ones
-    that end at the grid edge are open and stay so.
+    A loop closes when its ends are no farther apart than its longest step (as the distance
+    to ∂S decides, `shapes.distance`): a superellipse sampled at equal parameter steps has
+    long steps on its flat sides and a closing step as long. Contoured lines that end at
+    the grid edge are open and stay so.
     """
+    from swarm_pymunk.shapes.distance import _closed
+
     line = np.asarray(line, dtype=float)
-    if len(line) < 3:
+    if len(line) < 3 or not _closed(line) or np.all(line[0] == line[-1]):
         return line
-    steps = np.hypot(*np.diff(line, axis=0).T)
-    gap = float(np.hypot(*(line[-1] - line[0])))
-    if 0.0 < gap <= 3.0 * float(np.median(steps)):
-        return np.vstack([line, line[:1]])
-    return line
+    return np.vstack([line, line[:1]])
 
 
 def boundary_lines(shape: Shape, resolution: int = 720) -> list[np.ndarray]:
-    """The zero set of `shape` as polylines (M, 2), metres, loops closed."""
-    return [close_polyline(line) for line in shape.boundary(resolution)]
+    """The zero set of `shape` as polylines (M, 2), metres, loops closed.
+
+    Chords are split (at midpoints moved onto ∂S) until each is within 1e-3 of the shape's
+    size of ∂S, so no corner is cut and no stretch is missing at any exponent.
+    """
+    from swarm_pymunk.shapes.distance import _onto_zero_set, _refine
+
+    x0, y0, x1, y1 = shape.bounds
+    tolerance = 1e-3 * max(x1 - x0, y1 - y0, 1e-9)
+    out = []
+    for line in shape.boundary(resolution):
+        line = close_polyline(line)
+        if len(line) >= 3:
+            line, _ = _refine(shape, _onto_zero_set(shape, line), tolerance)
+        out.append(line)
+    return out
 
 
 def heat_values(shape: Shape, view: View, step_px: int = 4) -> np.ndarray:

@@ -110,9 +110,10 @@ class Repulsion(_PairLaw):
     kind: Literal["repulsion"]
     range: Length | Literal["auto"] = Field(
         2.0,
-        description="δ, m: neighbours closer than this repel. auto: the spacing at which N "
-        "robots fill ∂S (the Appendix's walk with circles of radius δ/2, × 0.95; capped by "
-        "sensing.range), with gain, floor and a smooth cutoff chosen to spread them "
+        description="δ, m: neighbours closer than this repel. auto: 0.8 × the spacing at "
+        "which N robots stand on ∂S every pair that far apart (capped by sensing.range; "
+        "refused when they would stand closer than two body diameters), with gain, floor "
+        "and a smooth cutoff chosen to spread them without E growing "
         "(swarm_pymunk.laws.autorange); resolved when the scenario is loaded.",
     )
     exponent: Exponent = Field(4, description="k1, a positive even integer (at most 32).")
@@ -686,6 +687,12 @@ class Render(Model):
     ] = Field(
         ["robots", "trails", "boundary", "edges", "hud", "obstacles"],
         description="Layers drawn in videos.",
+    )
+    color_by: Literal["mass", "speed", "error", "model"] | None = Field(
+        None,
+        description="Colour final.png's robots by a quantity, with a colour bar: mass (kg), "
+        "speed at the end (m/s), error (distance to ∂S, m), model (true mass over the mass "
+        "the controller assumes); null: blue on ∂S, orange off it.",
     )
 
 
