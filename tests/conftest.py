@@ -27,6 +27,30 @@ def pytest_configure(config: pytest.Config) -> None:
     os.environ["SWARM_PYMUNK_CACHE"] = tempfile.mkdtemp(prefix="swarm-pymunk-cache-")
 
 
+SLOW_FILES = frozenset(
+    {
+        "test_regression_scenarios.py",
+        "test_scenario_files.py",
+        "test_physics_scenarios.py",
+        "test_autorange.py",
+        "test_scale.py",
+        "test_atlas.py",
+        "test_sweep_runner.py",
+        "test_readme.py",
+        "test_hardening.py",
+    }
+)
+"""Test files marked `slow` (whole scenarios, sweeps, atlases through the command): leave
+them out with `pytest -m "not slow"` for a quick subset."""
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark every test of SLOW_FILES `slow`."""
+    for item in items:
+        if item.path.name in SLOW_FILES:
+            item.add_marker(pytest.mark.slow)
+
+
 SCENARIOS = ROOT / "scenarios"
 NOT_SCENARIOS = ("sweeps", "scale")
 """Directories of scenarios/ that the scenario tests leave out: sweep specs, and the scale
@@ -90,18 +114,42 @@ def star_block_start(n_cols: int = 4, n_rows: int = 10, x0: float = 17.5, spacin
     return xy
 
 
+HANG = float(os.environ.get("SWARM_PYMUNK_TEST_HANG", "3600"))
+"""Seconds after which a command a test runs counts as hung (killed, its test fails saying
+so). A guard against hangs, not a speed limit: the longest command of the suite takes well
+under a minute alone, so a loaded laptop stays far from it; set the variable to change it."""
+
+
+def subprocess_workers(most: int = 4) -> int:
+    """Simulator processes a test may run at once: the cores this pytest process was given
+    (its CPU affinity shared among the xdist workers), between 1 and `most`."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    pytest_workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    return max(1, min(most, (cores or 1) // max(pytest_workers, 1)))
+
+
 def cli(
-    *args: str, cwd: Path | str | None = None, timeout: float = 300, env: dict | None = None
+    *args: str, cwd: Path | str | None = None, timeout: float = HANG, env: dict | None = None
 ) -> subprocess.CompletedProcess:
-    """Run `python -m swarm_pymunk ARGS` in a subprocess; capture text output."""
-    return subprocess.run(
-        [sys.executable, "-m", "swarm_pymunk", *args],
-        capture_output=True,
-        text=True,
-        cwd=cwd,
-        timeout=timeout,
-        env=None if env is None else {**os.environ, **env},
-    )
+    """Run `python -m swarm_pymunk ARGS` in a subprocess; capture text output.
+
+    A command still running after `timeout` s is killed and returned with returncode -9 and
+    a stderr saying it hung, so that only the tests reading it fail, each saying why.
+    """
+    command = [sys.executable, "-m", "swarm_pymunk", *args]
+    try:
+        return subprocess.run(
+            command,
+            capture_output=True,
+            text=True,
+            cwd=cwd,
+            timeout=timeout,
+            env=None if env is None else {**os.environ, **env},
+        )
+    except subprocess.TimeoutExpired as exc:
+        out = exc.stdout.decode(errors="replace") if isinstance(exc.stdout, bytes) else ""
+        message = f"hang: `swarm-pymunk {' '.join(args)}` did not finish in {timeout:g} s (killed)"
+        return subprocess.CompletedProcess(command, -9, out, message)
 
 
 Case = Callable[[Path], list[str] | tuple[list[str], dict[str, str]]]
@@ -109,9 +157,10 @@ Case = Callable[[Path], list[str] | tuple[list[str], dict[str, str]]]
 
 
 def cli_batch(
-    tmp_path_factory: pytest.TempPathFactory, cases: dict[str, Case], workers: int = 4
+    tmp_path_factory: pytest.TempPathFactory, cases: dict[str, Case], workers: int | None = None
 ) -> dict[str, tuple[subprocess.CompletedProcess, Path]]:
-    """Run every case through the real command, `workers` subprocesses at a time.
+    """Run every case through the real command, `workers` subprocesses at a time (default:
+    `subprocess_workers()`, the cores pytest was given); a hung case fails only its tests.
 
     Returns:
         case name -> (the finished process, the case's working directory).
@@ -128,7 +177,7 @@ def cli_batch(
         args, env = made if isinstance(made, tuple) else (made, None)
         return name, (cli(*args, cwd=d, env=env), d)
 
-    with ThreadPoolExecutor(workers) as pool:
+    with ThreadPoolExecutor(workers or subprocess_workers()) as pool:
         return dict(pool.map(one, sorted(cases)))
 
 

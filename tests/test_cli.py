@@ -199,7 +199,7 @@ def test_cli_batch_uses_the_temp_factory_from_the_calling_thread_only(tmp_path_f
 
     factory = Recording(tmp_path_factory)
     cases = {f"case{i}": (lambda d: ["--version"]) for i in range(6)}
-    done = cli_batch(factory, cases, workers=6)
+    done = cli_batch(factory, cases)
     assert sorted(done) == sorted(cases)
     assert all(r.returncode == 0 and d.is_dir() for r, d in done.values())
     assert factory.threads == [threading.current_thread()] * len(cases)
