@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from swarm_pymunk.errors import InputError, RunError, ScenarioWarning
+from swarm_pymunk.results import summary as _started  # noqa: F401  (the command's start time)
 
 EXAMPLES = {
     "run": """examples:
@@ -424,14 +425,10 @@ def _write_outputs(result: Any, out: Path, video: str, *, quiet: bool) -> tuple[
 
 
 def _summary(result: Any, out: Path, written: list[Path]) -> None:
-    from swarm_pymunk.results.metrics import HEADLINE_METRICS
+    from swarm_pymunk.results.summary import summary_lines
 
-    m = result.metrics
-    print(f"{result.status}: {result.scenario.name} -> {out}/")
-    for key in HEADLINE_METRICS:
-        print(f"  {key}: {m.get(key)}")
-    for path in written:
-        print(f"  wrote {path}")
+    lines = summary_lines(result.status, result.scenario.name, result.metrics, out, written)
+    print("\n".join(lines))
 
 
 def _render(args: argparse.Namespace) -> int:

@@ -72,7 +72,7 @@ def _factor_table(fr: FactorResult) -> str:
     note = f"<p class='note'>{html.escape(f.note)}; key <code>{html.escape(f.key)}</code>"
     if f.context:
         note += f"; every run of this ladder also sets {html.escape(str(f.context))}"
-    note += "</p>"
+    note += _drive_note(f.context) + "</p>"
     extra = f"<p><b>Breaking point:</b> {html.escape(breaks)}</p>" if breaks else ""
     if fr.no_effect:
         extra += f"<p><b>{html.escape(fr.no_effect)}</b></p>"
@@ -141,6 +141,20 @@ def _method(result: AtlasResult) -> str:
 def _definitions() -> str:
     """The breaking point and interaction definitions (analysis's docstring, less its title)."""
     return " ".join((analysis.__doc__ or "").split("\n", 1)[-1].split())
+
+
+def _drive_note(context: dict[str, Any]) -> str:
+    """Which drive a ladder's runs used, when its context switches collisions on."""
+    if context.get("physics.collisions") is not True:
+        return ""
+    from swarm_pymunk.schema.scenario import PHYSICAL_MAX_SPEED, PHYSICAL_WHEEL_FRICTION
+
+    return html.escape(
+        f". Drive: with collisions on, point robots whose robots.model max_speed and "
+        f"wheel_friction are auto get the physical drive (top speed {PHYSICAL_MAX_SPEED:g} m/s, "
+        f"traction μ = {PHYSICAL_WHEEL_FRICTION:g}), not the ideal double integrator of the "
+        "other ladders, so this ladder's nominal level converges later than theirs"
+    )
 
 
 def write_page(result: AtlasResult) -> None:
