@@ -314,15 +314,15 @@ def _draw_robots(
 ) -> ScalarMappable | None:
     """Final robots; returns the colour mapping for the bar, if any.
 
-    True diameter in points, at least `_min_robot_pt` (HEADING_MIN_PT when headings are
-    drawn); blue on ∂S and orange off it, or coloured by `color_by` (off ∂S then ringed in
-    orange).
+    True diameter in points, at least `_min_robot_pt` (HEADING_MIN_PT when headings or
+    colours are drawn); blue on ∂S and orange off it, or coloured by `color_by` (off ∂S
+    then ringed in orange).
     """
     if not len(end.q):
         return None
     headings = robot_headings(result)
     least = _min_robot_pt(len(end.q))
-    if headings is not None:
+    if headings is not None or color_by is not None:  # a line or a colour to read on it
         least = max(least, HEADING_MIN_PT)
     d_pt = np.maximum(2 * robot_radii(result)[end.ok] * pt_per_m, least)
     edge = 0.4 if float(np.median(d_pt)) >= 6.0 else 0.0
@@ -333,7 +333,7 @@ def _draw_robots(
     else:
         values = color_values(result, color_by, end.ok, shape)
         edges = np.where(end.on[:, None], np.zeros(3), _ORANGE)
-        widths = np.where(end.on, edge, 1.3)
+        widths = np.where(end.on, edge, 1.0)
         mapped = ax.scatter(
             *end.q.T, s=d_pt**2, c=values, cmap="viridis", edgecolors=edges, linewidths=widths,
             zorder=6,

@@ -21,7 +21,7 @@ if TYPE_CHECKING:
     from swarm_pymunk.shapes.base import Shape
 
 HEADING_MIN_PT = 7.0
-"""Smallest drawn diameter of a robot whose heading is drawn, pt (the line must show)."""
+"""Smallest drawn diameter of a robot whose heading or colour is drawn, pt (it must show)."""
 
 REMOVED = "#d62728"
 """Colour of the mark where a removed (failed) robot last was."""
