@@ -99,3 +99,27 @@ def test_a_superellipse_outline_is_closed_and_gapless_at_any_exponent() -> None:
         assert np.abs(shape.value(line)).max() < 1e-6  # every vertex on ∂S
         mid = 0.5 * (line[1:] + line[:-1])
         assert shape.distance(mid).max() <= 0.02  # chords within 1e-3 of the size of ∂S
+
+
+def test_video_ticks_show_on_robots_smaller_than_a_pixel() -> None:
+    """0.02 m diff-drive robots at 20 px/m (0.4 px) are drawn HEADING_MIN_PX wide, ticked."""
+    from render_demo import demo_result as make
+    from test_render_headings import darkness
+
+    from swarm_pymunk.render import FrameRenderer
+    from swarm_pymunk.render.layers import HEADING_MIN_PX
+
+    robots = {"count": 4, "radius": 0.02, "start": {"kind": "ring", "radius": 5.0}}
+    r = make(
+        demo_scenario(robots={**robots, "model": {"kind": "diffdrive", "wheel_base": 0.03}}),
+        frames=2,
+    )
+    r.positions = np.zeros_like(r.positions) + np.array([[-5.0, 0], [5.0, 0], [0, 5.0], [0, -5.0]])
+    r.headings = np.zeros((len(r.times), 4), dtype=np.float32)
+    fr = FrameRenderer(r, size=(400, 400), show=["robots"], bounds=(-10, -10, 10, 10))
+    frame = fr.render(1)
+    for q in r.positions[1]:
+        centre = fr.view.to_pixel(q)
+        step = np.array([1.4 * HEADING_MIN_PX, 0.0])  # just past the drawn rim, both ways
+        ahead, behind = darkness(frame, centre + step), darkness(frame, centre - step)
+        assert ahead > behind + 30  # the tick, not the disc's edge (the same both ways)

@@ -24,6 +24,7 @@ from swarm_pymunk.render.data import (
 )
 from swarm_pymunk.render.hud import Hud, HudState
 from swarm_pymunk.render.layers import (
+    HEADING_MIN_PX,
     Ranges,
     boundary_layer,
     edge_layer,
@@ -228,10 +229,13 @@ class FrameRenderer:
         if "robots" in self.show:
             ids = np.flatnonzero(alive)
             fill = robot_colours(self, ids, dist[ids])
-            c.draw(robot_layer(c, v, s, pos[ids], self.radii[ids], fill))
+            radii = self.radii[ids]
+            if self.headings is not None:  # large enough to carry a visible tick
+                radii = np.maximum(radii, HEADING_MIN_PX / v.scale)
+            c.draw(robot_layer(c, v, s, pos[ids], radii, fill))
             if self.headings is not None:
                 theta = np.asarray(self.headings[k], dtype=float)[ids]
-                c.draw(heading_layer(c, v, s, pos[ids], self.radii[ids], theta, fill))
+                c.draw(heading_layer(c, v, s, pos[ids], radii, theta, fill))
         return alive, dist
 
     def _hud_state(self, k: int, si: int, alive: np.ndarray, dist: np.ndarray) -> HudState:

@@ -78,8 +78,8 @@ def heading_layer(
     """A heading tick on each robot, darker than its fill.
 
     From its centre along its heading to 1.6 × its drawn radius (out past the rim, so that
-    it shows on small discs). Drawn only where robots are at least 2.5 px in radius (below
-    that a tick is noise).
+    it shows on small discs), a third of the drawn radius wide. Drawn only where robots are
+    at least 2.5 px in radius (frames draw diff-drive robots at least HEADING_MIN_PX).
 
     Args:
         canvas: the frame.
@@ -97,12 +97,15 @@ def heading_layer(
     length = (HEADING_TICK * r_px[ok] / view.scale)[:, None]  # m: the drawn size, not the true
     reach = length * np.column_stack([np.cos(theta[ok]), np.sin(theta[ok])])
     a, b = view.to_pixel(xy[ok]), view.to_pixel(xy[ok] + reach)
-    width = max(1.2, 1.6 * style.outline_width)
+    width = max(1.2, 1.6 * style.outline_width, float(np.median(r_px[ok])) / 3.0)
     return canvas.strokes(a, b, width, np.asarray(fill, np.float32)[ok] * 0.3, 1.0)
 
 
 HEADING_TICK = 1.6
 """Length of a heading tick in drawn radii."""
+
+HEADING_MIN_PX = 4.0
+"""Smallest drawn radius of a robot whose heading tick is drawn in a video, px."""
 
 
 def edge_layer(
