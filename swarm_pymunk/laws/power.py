@@ -54,7 +54,8 @@ class ScalarLaw(NamedTuple):
     edge_slope(edge, law): what `smooth` subtracts from the force, gain · k · edge^-(k+1)
     (0 without it); edge_value(edge, law): g at the edge, gain · edge^-k (0 without it);
     push(x, law, slope): −dg/dx at one distance x, clipped at the floor, with slope =
-    edge_slope; potential(x, edge, law, value, slope): g at one distance x, clipped.
+    edge_slope; potential(x, edge, law, value, slope): g at one distance x, whose
+    −dg/dx is `push` (linear below the floor).
     """
 
     edge_slope: object
@@ -93,6 +94,10 @@ def scalar_law(power) -> ScalarLaw:
         g = law.gain * power(xc, law.exponent)
         if law.smooth:
             g = g - value + slope * (xc - edge)
+        if x < law.floor:  # the floor's constant push: a potential linear in the overshoot
+            g += (law.gain * law.exponent * power(law.floor, law.exponent + 1) - slope) * (
+                law.floor - x
+            )
         return g
 
     return ScalarLaw(edge_slope, edge_value, push, potential)
@@ -110,10 +115,19 @@ def push_array(x: np.ndarray, edge: float, law) -> tuple[np.ndarray, int]:
 
 
 def potential_array(x: np.ndarray, edge: float, law) -> np.ndarray:
-    """The potential g at distances x (P,), with the same clipping as the force."""
+    """The potential g at distances x (P,) whose −dg/dx is `push_array` everywhere.
+
+    Below the floor the push is the floor's, constant, so g grows linearly there (and the
+    energy E of eq. 8 stays the integral of the force the robots feel).
+    """
     k, gain = law.exponent, law.gain
     xc = np.maximum(x, law.floor)
     g = gain * xc ** (-k)
+    slope = gain * k * edge ** (-k - 1) if law.smooth else 0.0
     if law.smooth:
-        g = g - gain * edge ** (-k) + gain * k * edge ** (-k - 1) * (xc - edge)
-    return g
+        g = g - gain * edge ** (-k) + slope * (xc - edge)
+    below = x < law.floor
+    if not np.any(below):
+        return g
+    push_at_floor = gain * k * float(law.floor) ** (-k - 1) - slope
+    return g + push_at_floor * np.where(below, law.floor - x, 0.0)
