@@ -1,3 +1,4 @@
+# long: final.png's layout, layers and legend belong together (marks.py has the robots' marks)
 """Static figures with matplotlib Agg: `final.png` (paper Fig. 4 style) and `metrics.png`.
 
 `final.png` is laid out by hand, its axes sized to the scene's aspect (a word gets a wide
@@ -5,7 +6,6 @@ figure), so that a metre is a known number of points: robots are drawn at their 
 or at `_MIN_ROBOT_PT` where that is larger, and stay visible at any N.
 """
 
-# long: final.png's layout, layers and legend belong together (marks.py has the robots' marks)
 from __future__ import annotations
 
 import math

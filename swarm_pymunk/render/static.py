@@ -33,10 +33,10 @@ def close_polyline(line: np.ndarray) -> np.ndarray:
     long steps on its flat sides and a closing step as long. Contoured lines that end at
     the grid edge are open and stay so.
     """
-    from swarm_pymunk.shapes.distance import _closed
+    from swarm_pymunk.shapes.distance import is_closed
 
     line = np.asarray(line, dtype=float)
-    if len(line) < 3 or not _closed(line) or np.all(line[0] == line[-1]):
+    if len(line) < 3 or not is_closed(line) or np.all(line[0] == line[-1]):
         return line
     return np.vstack([line, line[:1]])
 
@@ -47,7 +47,7 @@ def boundary_lines(shape: Shape, resolution: int = 720) -> list[np.ndarray]:
     Chords are split (at midpoints moved onto ∂S) until each is within 1e-3 of the shape's
     size of ∂S, so no corner is cut and no stretch is missing at any exponent.
     """
-    from swarm_pymunk.shapes.distance import _onto_zero_set, _refine
+    from swarm_pymunk.shapes.distance import onto_zero_set, refine
 
     x0, y0, x1, y1 = shape.bounds
     tolerance = 1e-3 * max(x1 - x0, y1 - y0, 1e-9)
@@ -55,7 +55,7 @@ def boundary_lines(shape: Shape, resolution: int = 720) -> list[np.ndarray]:
     for line in shape.boundary(resolution):
         line = close_polyline(line)
         if len(line) >= 3:
-            line, _ = _refine(shape, _onto_zero_set(shape, line), tolerance)
+            line, _ = refine(shape, onto_zero_set(shape, line), tolerance)
         out.append(line)
     return out
 

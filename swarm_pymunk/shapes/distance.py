@@ -78,7 +78,7 @@ class BoundaryCurves:
             pts = np.asarray(line, dtype=float)
             if len(pts) < 2:
                 continue
-            if _closed(pts):
+            if is_closed(pts):
                 pts = np.vstack([pts, pts[:1]]) if np.any(pts[0] != pts[-1]) else pts
             a.append(pts[:-1])
             b.append(pts[1:])
@@ -95,10 +95,10 @@ class BoundaryCurves:
         lines = [np.asarray(x, dtype=float) for x in shape.boundary(400) if len(x) >= 2]
         refined, deviation = [], 0.0
         for line in lines:
-            closed = _closed(line)
+            closed = is_closed(line)
             if closed and np.any(line[0] != line[-1]):
                 line = np.vstack([line, line[:1]])
-            pts, dev = _refine(shape, _onto_zero_set(shape, line), tolerance)
+            pts, dev = refine(shape, onto_zero_set(shape, line), tolerance)
             refined.append(pts)
             deviation = max(deviation, dev)
         return cls(refined, deviation, shape)
@@ -116,12 +116,12 @@ class BoundaryCurves:
             return d
         # the foot on the nearest chord, moved onto ∂S: |q − p| is a distance to a point of
         # ∂S (never below the true distance) and exceeds it only to second order
-        p = _onto_zero_set(self.shape, foot, iterations=2)
+        p = onto_zero_set(self.shape, foot, iterations=2)
         _onto_curve(q, foot, p, d, 2.0 * self.deviation + 1e-12)
         return d
 
 
-def _closed(pts: np.ndarray) -> bool:
+def is_closed(pts: np.ndarray) -> bool:
     """A polyline closes when its ends are no farther apart than its longest segment."""
     if len(pts) < 3:
         return False
@@ -129,7 +129,7 @@ def _closed(pts: np.ndarray) -> bool:
     return bool(np.hypot(*(pts[-1] - pts[0])) <= 1.5 * seg.max())
 
 
-def _refine(shape: ShapeField, pts: np.ndarray, tolerance: float) -> tuple[np.ndarray, float]:
+def refine(shape: ShapeField, pts: np.ndarray, tolerance: float) -> tuple[np.ndarray, float]:
     """Split chords (at their midpoint moved onto ∂S) until each is within `tolerance`.
 
     Chords longer than MAX_CHORD are split too. Returns the points and the largest
@@ -152,11 +152,11 @@ def _refine(shape: ShapeField, pts: np.ndarray, tolerance: float) -> tuple[np.nd
 def _chord_deviation(shape: ShapeField, pts: np.ndarray) -> tuple[np.ndarray, ...]:
     """Per chord: its midpoint's distance to ∂S along ∇s, its length, the point on ∂S."""
     mid = 0.5 * (pts[:-1] + pts[1:])
-    on = _onto_zero_set(shape, mid)
+    on = onto_zero_set(shape, mid)
     return np.hypot(*(on - mid).T), np.hypot(*np.diff(pts, axis=0).T), on
 
 
-def _onto_zero_set(shape: ShapeField, pts: np.ndarray, iterations: int = 6) -> np.ndarray:
+def onto_zero_set(shape: ShapeField, pts: np.ndarray, iterations: int = 6) -> np.ndarray:
     """Newton steps x ← x − s ∇s / ‖∇s‖² (points where ∇s vanishes stay)."""
     x = pts.copy()
     for _ in range(iterations):

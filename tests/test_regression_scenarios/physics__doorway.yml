@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: 137.5
-  coverage: 0.4687872171
+  coverage: 0.4263047096
   edges_kept: null
   energy_final: 0.004051230487
   energy_increase_max: 0.0

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.2962357922
+  coverage: 0.2537515071
   edges_kept: null
   energy_final: 502.9805222
   energy_increase_max: 0.03715351891

@@ -15,7 +15,7 @@ metrics:
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.2712955972
+  coverage: 0.228811313
   edges_kept: null
   energy_final: 679.3033376
   energy_increase_max: 0.04474349252
