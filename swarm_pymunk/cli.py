@@ -322,17 +322,33 @@ def _one_line_warnings() -> Any:
 
 @contextmanager
 def _warnings_as_lines(*categories: type[Warning]) -> Any:
-    """Print warnings of `categories` as `warning: ...` lines; others as Python would."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        try:
-            yield
-        finally:
-            for w in caught:
-                if issubclass(w.category, categories):
-                    _warn(w.message)
-                else:
-                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    """Print warnings of `categories` as `warning: ...` lines as they come.
+
+    Other warnings go to the handler outside (one line each under `main`), under Python's
+    usual filters.
+    Nothing is recorded and nothing replayed: each warning is shown once, when it is raised
+    (a warning raised while showing another cannot feed back into a list being read).
+    """
+    with warnings.catch_warnings():
+        outer = warnings.showwarning
+
+        def show(
+            message: Warning | str,
+            category: type[Warning],
+            filename: str,
+            lineno: int,
+            file: Any = None,
+            line: str | None = None,
+        ) -> None:
+            if issubclass(category, categories):
+                _warn(message)
+            else:
+                outer(message, category, filename, lineno, file, line)
+
+        warnings.showwarning = show
+        for category in categories:
+            warnings.simplefilter("always", category)
+        yield
 
 
 def _load(args: argparse.Namespace) -> Any:

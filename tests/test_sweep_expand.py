@@ -205,7 +205,9 @@ def test_scenario_warnings_are_reported_once(base: Path) -> None:
         warnings.simplefilter("always")
         expand(_spec(base, parameters={"robots.radius": [1.0, 1.1]}, seeds=3))
     sweep = [w for w in got if issubclass(w.category, SweepWarning)]
-    assert sweep and all("of the runs" in str(w.message) for w in sweep)
+    assert sweep and all(
+        "of the 6 runs" in str(w.message) or "in every run" in str(w.message) for w in sweep
+    )
     assert sum("1.1" in str(w.message) for w in sweep) == 1
 
 

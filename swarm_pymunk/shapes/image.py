@@ -1,15 +1,14 @@
 """Outlines of a black-and-white mask image: dark pixels are inside the shape.
 
-The image is read with imageio (PNG, JPEG, BMP, ...), turned to grey in 0..1 (alpha:
-transparent counts as white), padded with one white pixel so every contour closes, and
+The image is read with PIL (PNG, JPEG, BMP, ...) as a viewer shows it (EXIF orientation
+applied, any colour mode converted), turned to grey in 0..1 (alpha: transparent counts as
+white), padded with one white pixel so every contour closes, and
 contoured at `threshold` with contourpy (sub-pixel accurate on anti-aliased edges).
 Coordinates are pixel units, x to the right, y up (row 0 is the top of the image). A mask
 of more than MAX_IMAGE_PIXELS is refused from its header, before it is decoded.
 """
 
 from __future__ import annotations
-
-import warnings
 
 import numpy as np
 
@@ -42,8 +41,6 @@ def read_grey(path: str) -> np.ndarray:
     Raises:
         ShapeInputError("path", ...): missing or unreadable file.
     """
-    import imageio.v3 as iio
-
     problem = regular_file_problem(path, MAX_IMAGE_FILE_BYTES)
     if problem is not None:
         raise ShapeInputError("path", f"image {path}: {problem}")
@@ -55,27 +52,45 @@ def read_grey(path: str) -> np.ndarray:
             "(4096 × 4096): scale it down",
         )
     try:
-        with warnings.catch_warnings():
-            # on an unreadable file imageio probes legacy plugins that warn of deprecation
-            warnings.simplefilter("ignore", DeprecationWarning)
-            img = np.asarray(iio.imread(path))
-    except Exception as exc:  # imageio raises many types for bad files
+        img = _decode(path)
+    except Exception as exc:  # PIL raises many types for bad files
         raise ShapeInputError("path", f"cannot read image {path}: {exc}") from None
-    if img.dtype.kind in "ui":
-        img = img.astype(float) / float(np.iinfo(img.dtype).max)
-    elif img.dtype.kind == "b":
-        img = img.astype(float)
-    elif img.dtype.kind != "f":
-        raise ShapeInputError("path", f"unsupported pixel type {img.dtype} in {path}")
+    if img.ndim != 2:
+        raise ShapeInputError("path", f"expected a 2-D image, got an array of shape {img.shape}")
+    return np.clip(img, 0.0, 1.0)
+
+
+_FULL_SCALE = {"1": 1.0, "L": 255.0, "LA": 255.0, "F": 1.0}
+"""Mode -> the value of white, for the modes read as they are (others are converted)."""
+
+
+def _decode(path: str) -> np.ndarray:
+    """The first frame of the image as (H, W) float64 grey in 0..1, as a viewer shows it.
+
+    The EXIF orientation is applied (a phone photo stored sideways is read upright); palette,
+    CMYK, YCbCr and other colour modes are converted to RGB(A) by PIL; 16-bit images are
+    scaled by 65535 (not by the range of their storage type); alpha composites onto white.
+    """
+    from PIL import Image, ImageOps
+
+    with Image.open(path) as im:
+        im.seek(0)
+        im = ImageOps.exif_transpose(im)
+        if im.mode.startswith("I;16"):
+            return np.asarray(im).astype(float) / 65535.0
+        if im.mode == "I":  # 32-bit integers: a 16-bit PNG or TIFF is the usual source
+            raw = np.asarray(im).astype(float)
+            return raw / (65535.0 if raw.max(initial=0) <= 65535 else 2.0**32 - 1)
+        if im.mode not in _FULL_SCALE:
+            im = im.convert("RGBA" if "A" in im.mode or "transparency" in im.info else "RGB")
+        img = np.asarray(im).astype(float) / _FULL_SCALE.get(im.mode, 255.0)
     if img.ndim == 3 and img.shape[2] in (2, 4):
         alpha = img[..., -1]
         colour = img[..., :-1].mean(axis=2)
         img = alpha * colour + (1.0 - alpha)
     elif img.ndim == 3:
         img = img[..., :3].mean(axis=2)
-    if img.ndim != 2:
-        raise ShapeInputError("path", f"expected a 2-D image, got an array of shape {img.shape}")
-    return np.clip(img, 0.0, 1.0)
+    return img
 
 
 def mask_contours(

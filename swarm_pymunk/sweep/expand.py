@@ -315,6 +315,7 @@ class _Resolver:
         self.load = _Loader(spec.base, base_data)
         self.caught: dict[str, int] = {}
         self.skipped = 0
+        self.resolved = 0
 
     def __call__(self, swept: dict[str, Any], seed: int) -> RunSpec | None:
         """The run of these swept values and seed; None when skipped as invalid."""
@@ -328,10 +329,11 @@ class _Resolver:
             with warnings.catch_warnings(record=True) as got:
                 warnings.simplefilter("always")
                 scenario = self.load(overrides)
-            for w in got:
-                self.caught[str(w.message)] = self.caught.get(str(w.message), 0) + 1
+            for message in dict.fromkeys(str(w.message) for w in got):  # once per run
+                self.caught[message] = self.caught.get(message, 0) + 1
         except ScenarioError as exc:
             return self._invalid(swept, overrides, seed, exc)
+        self.resolved += 1
         text = dump_scenario(scenario)
         video = self.spec.videos == "all"
         return RunSpec(
@@ -378,7 +380,9 @@ class _Resolver:
     def warn(self) -> None:
         """Each scenario warning once, with how many runs had it; skipped combinations."""
         for message, count in self.caught.items():
-            warnings.warn(f"{message} (in {count} of the runs)", SweepWarning, stacklevel=3)
+            runs = max(self.resolved, count)
+            where = "in every run" if count == runs else f"in {count} of the {runs} runs"
+            warnings.warn(f"{message} ({where})", SweepWarning, stacklevel=3)
         if self.skipped:
             warnings.warn(
                 f"{self.skipped} invalid parameter combinations skipped (invalid: skip)",

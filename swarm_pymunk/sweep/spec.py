@@ -302,12 +302,31 @@ def _check_parameter(key: str, values: Any) -> None:
             raise _error(
                 f"{key}.{kind}", f"expected an integer n from 1 to {MAX_VALUES:,}, got {n!r}"
             )
+        _check_span(f"{key}.{kind}", kind, a, b)
         return
     raise _error(
         key,
         "expected a list of values, {linspace: [a, b, n]} or {logspace: [a, b, n]}, "
         f"got {values!r}",
     )
+
+
+MAX_DECADE = 300
+"""Largest |exponent| of a logspace: 10**300 is a finite float, 10**309 is not."""
+
+
+def _check_span(path: str, kind: str, a: float, b: float) -> None:
+    """Refuse a linspace or logspace whose values would overflow, before any is computed."""
+    if kind == "logspace":
+        for name, v in (("start", a), ("stop", b)):
+            if abs(v) > MAX_DECADE:
+                raise _error(
+                    path,
+                    f"{name} {v!r} is out of range: 10**{v!r} is not a finite float "
+                    f"(expected exponents from -{MAX_DECADE} to {MAX_DECADE})",
+                )
+    elif not math.isfinite(float(b) - float(a)):
+        raise _error(path, f"stop - start overflows a float: [{a!r}, {b!r}]")
 
 
 # ---------------------------------------------------------------- loading
