@@ -452,9 +452,14 @@ def _summary(result: Any, out: Path, written: list[Path]) -> None:
 
 def _render(args: argparse.Namespace) -> int:
     from swarm_pymunk.input import budget
+    from swarm_pymunk.results import resultdir
     from swarm_pymunk.results.result import Result
 
-    result = Result.load(Path(args.result_dir))  # before importing the renderer: fail fast
+    where = Path(args.result_dir)
+    if where.is_dir():  # a run writing here is refused; one claiming it meanwhile is, too
+        resultdir.lock(where)
+    result = Result.load(where)  # before importing the renderer: fail fast
+    drawn = resultdir.drawn_from(resultdir.read_manifest(where))
     from swarm_pymunk.render import parse_size, render_outputs
 
     try:
@@ -475,6 +480,7 @@ def _render(args: argparse.Namespace) -> int:
             fps=args.fps,
             size=size,
             trails=args.trails,
+            drawn=drawn,
         )
     if not args.quiet:
         for p in paths:

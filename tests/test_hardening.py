@@ -187,7 +187,12 @@ def _(d):
     return run(path, "--out", str(d / "res"), "--set", "seed=3")
 
 
-@case("default-name-is-a-slug", 0, "", lambda d: _exists(d / "renders/my-run-1/manifest.json"))
+@case(
+    "default-name-is-a-slug",
+    0,
+    "",
+    lambda d: _exists(d / "renders/my-run-1-9e5b7b76/manifest.json"),
+)
 def _(d):
     data = {k: v for k, v in SMALL.items() if k != "name"}
     return run(scenario(d, "my run 1.yaml", text=yaml.safe_dump(data)))

@@ -13,11 +13,12 @@ from __future__ import annotations
 import io
 import socket
 import subprocess
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 import yaml
-from conftest import cli, cli_batch, one_error_line
+from conftest import cli, one_error_line
 
 SMALL = {
     "name": "small",
@@ -26,7 +27,7 @@ SMALL = {
     "shape": {"kind": "circle", "radius": 10},
     "control": {"interactions": [{"kind": "repulsion", "range": 2.0}]},
 }
-HANG = 120
+HANG = 60
 """Seconds after which a command is taken to hang (each one here ends in seconds)."""
 
 
@@ -82,12 +83,23 @@ CODES = {"check": 0, "run": 0, "shape": 0, "sweep": 0, "atlas": 2}
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    return cli_batch(tmp_path_factory, CASES, workers=2)
+    dirs = {name: tmp_path_factory.mktemp(name) for name in sorted(CASES)}
+
+    def one(name: str) -> tuple[str, tuple[subprocess.CompletedProcess | None, Path]]:
+        args = CASES[name](dirs[name])
+        try:
+            return name, (cli(*args, cwd=dirs[name], timeout=HANG), dirs[name])
+        except subprocess.TimeoutExpired:  # the child is killed: a hang is a failed case
+            return name, (None, dirs[name])
+
+    with ThreadPoolExecutor(2) as pool:
+        return dict(pool.map(one, sorted(CASES)))
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_a_library_warning_is_one_line_and_the_command_ends(runs, name):
     r, _ = runs[name]
+    assert r is not None, f"{name} did not end within {HANG} s"
     assert r.returncode == CODES[name], (r.returncode, r.stderr[-2000:])
     assert "Traceback" not in r.stderr, r.stderr[-2000:]
     warned = [line for line in r.stderr.splitlines() if EXIF in line]

@@ -240,10 +240,12 @@ def run_atlas(  # long: the three stages in order, each a few lines
 
 def _prepare(out_dir: Path) -> None:
     from swarm_pymunk.errors import InputError
+    from swarm_pymunk.results.resultdir import claim_kind
     from swarm_pymunk.sweep.executors import SweepRuntimeError
 
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"{out_dir}: is a file, not a directory: choose another --out")
+    claim_kind(out_dir, "atlas")  # a sweep's or a run's directory is not an atlas's
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:

@@ -12,6 +12,7 @@ checked before anything is built).
 from __future__ import annotations
 
 import copy
+import hashlib
 import math
 import os
 import re
@@ -252,9 +253,18 @@ def _absolute_paths(data: Any, base: Path) -> None:
 
 
 def default_name(path: Path) -> str:
-    """The name of a scenario file that gives none: its stem made a safe slug."""
-    slug = re.sub(r"[^A-Za-z0-9._-]+", "-", path.stem).lstrip("-.")[:100].rstrip("-")
-    return slug or "scenario"
+    """The name of a scenario file that gives none: its stem made a safe slug.
+
+    A stem the slug changes (spaces, non-ASCII letters) gets the first 8 hex digits of its
+    sha256 appended, so two stems never share a default name (nor a default output
+    directory): `my run.yaml` -> `my-run-<8 hex>`, `étoile.yaml` -> `toile-<8 hex>`.
+    """
+    stem = path.stem
+    slug = re.sub(r"[^A-Za-z0-9._-]+", "-", stem).lstrip("-.")[:100].rstrip("-")
+    if slug == stem:
+        return slug
+    digest = hashlib.sha256(stem.encode("utf-8", "surrogateescape")).hexdigest()[:8]
+    return f"{slug}-{digest}" if slug else f"scenario-{digest}"
 
 
 def resolved_data(scenario: Scenario) -> dict[str, Any]:

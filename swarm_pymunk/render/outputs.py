@@ -44,6 +44,7 @@ def render_outputs(
     fps: float | None = None,
     size: tuple[int, int] | str | None = None,
     trails: float | None = None,
+    drawn: str | None = None,
 ) -> list[Path]:
     """Write `video.mp4` or `video.gif` (or no video), `final.png` and `metrics.png`.
 
@@ -56,6 +57,8 @@ def render_outputs(
         fps: video frames per second; default `render.fps` (GIF: at most 15).
         size: frame size as (width, height) or 'WxH', px; default `render.size`.
         trails: trail length, s; default `render.trails`.
+        drawn: the `resultdir.drawn_from` of the run as loaded (a re-render): the files are
+            refused and removed if the directory now holds another run.
 
     Returns:
         The files written, video first.
@@ -82,7 +85,7 @@ def render_outputs(
             )
             written.insert(0, path)
     finally:
-        add_files(out, written)
+        add_files(out, written, drawn)
     return written
 
 

@@ -33,6 +33,9 @@ __all__ = [
     "add_files",
     "check_files",
     "claim",
+    "claim_kind",
+    "directory_kind",
+    "drawn_from",
     "file_record",
     "read_manifest",
     "verify",
@@ -248,6 +251,7 @@ def claim(directory: Path) -> Path | None:
     """
     if directory.exists() and not directory.is_dir():
         raise ResultDirError(directory, "is a file, not a directory: choose another --out")
+    claim_kind(directory, "run")
     created = None
     if not directory.exists():
         created = directory
@@ -320,7 +324,8 @@ def lock(directory: Path) -> None:
         os.close(fd)
         raise ResultDirError(
             directory,
-            "another run is writing into it: choose another --out, or wait for that run to end",
+            "another run is writing into it (or rendering it): choose another --out, "
+            "or wait for it to end",
         ) from None
     except OSError:  # no locks on this file system
         os.close(fd)
@@ -335,23 +340,95 @@ def release(directory: Path) -> None:
         os.close(fd)
 
 
-def add_files(directory: Path, paths: Iterable[Path]) -> None:
+def add_files(directory: Path, paths: Iterable[Path], drawn: str | None = None) -> None:
     """Add files written after the run (videos, figures) to the manifest's list.
 
     A directory without a readable swarm_pymunk manifest is left alone (plain outputs).
+
+    Args:
+        directory: the result directory.
+        paths: the files written (those outside `directory` are not listed).
+        drawn: `drawn_from` of the run the files were drawn from (a render), or None (the
+            run that wrote the manifest). Each file's record keeps it as `drawn_from`.
+
+    Raises:
+        ResultDirError: `drawn` is not the run the directory now holds (another run was
+            written into it while the files were drawn); the files are removed.
     """
+    paths = [Path(p) for p in paths]
     try:
         manifest = read_manifest(directory)
     except ResultDirError:
         return
     if not _is_ours(manifest) or not isinstance(manifest.get("files"), dict):
         return
+    now = drawn_from(manifest)
+    if drawn is not None and drawn != now:
+        for p in paths:
+            p.unlink(missing_ok=True)
+        raise ResultDirError(
+            directory,
+            "another run was written into it while rendering: the render of the earlier run "
+            "is removed; render again",
+        )
     files = dict(manifest["files"])
     for p in paths:
-        p = Path(p)
         if p.parent.resolve() == directory.resolve() and p.is_file():
-            files[p.name] = file_record(p)
+            files[p.name] = dict(file_record(p), drawn_from=now)
     write_manifest(directory, dict(manifest, files=files))
+
+
+def drawn_from(manifest: dict[str, Any]) -> str:
+    """The identity of the run a manifest describes: sha256 of its scenario and ledger records.
+
+    A render records it beside each file it draws; a render whose run was since replaced is
+    known by a different value.
+    """
+    files = manifest.get("files") if isinstance(manifest.get("files"), dict) else {}
+    parts = [json.dumps(files.get(n), sort_keys=True) for n in ("scenario.yaml", LEDGER, *LEGACY)]
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
+
+
+KINDS = ("run", "sweep", "atlas")
+"""The kinds of output directory the commands write: a result directory, a sweep's, an atlas's."""
+
+
+def directory_kind(directory: Path) -> str | None:
+    """What `directory` holds: 'run', 'sweep', 'atlas', 'empty', 'other', or None (missing).
+
+    A run's has a swarm_pymunk manifest; a sweep's its `sweep.yaml` and store; an atlas's
+    its store (`results.sqlite`) without a sweep file.
+    """
+    if not directory.is_dir():
+        return None
+    names = {p.name for p in directory.iterdir()}
+    if not names:
+        return "empty"
+    if MANIFEST in names:
+        try:
+            if _is_ours(json.loads(read_regular(directory / MANIFEST, MAX_JSON_BYTES))):
+                return "run"
+        except (InputFileError, UnicodeDecodeError, json.JSONDecodeError):
+            return "other"
+    if "results.sqlite" in names:
+        return "sweep" if "sweep.yaml" in names else "atlas"
+    return "other"
+
+
+def claim_kind(directory: Path, kind: str, flag: str = "--out") -> None:
+    """Refuse to write output of `kind` into a directory holding another kind's.
+
+    Raises:
+        ResultDirError: `directory` holds a run, a sweep or an atlas, and `kind` is another.
+    """
+    found = directory_kind(directory)
+    if found in KINDS and found != kind:
+        article = "an" if found == "atlas" else "a"
+        raise ResultDirError(
+            directory,
+            f"holds {article} {found} (not {'an' if kind == 'atlas' else 'a'} {kind}): "
+            f"choose another {flag}",
+        )
 
 
 def json_default(o: Any) -> Any:

@@ -336,8 +336,11 @@ def _check_runs_memory(runs: list[RunSpec], parallel: int, limit: int | None, lo
 
 def _open_store(out_dir: Path, spec: SweepSpec) -> Store:
     """Create the output directory, record the sweep file there, open the store."""
+    from swarm_pymunk.results.resultdir import claim_kind
+
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"{out_dir}: is a file, not a directory: choose another --out")
+    claim_kind(out_dir, "sweep")  # an atlas's or a run's directory is not a sweep's
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
         (out_dir / "sweep.yaml").write_text(
