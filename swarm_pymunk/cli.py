@@ -320,6 +320,10 @@ def _one_line_warnings() -> Any:
         warnings.showwarning = before
 
 
+_SHOWN: set[tuple[str, str]] = set()
+"""(category, message) of the warnings `_warnings_as_lines` printed in this process."""
+
+
 @contextmanager
 def _warnings_as_lines(*categories: type[Warning]) -> Any:
     """Print warnings of `categories` as `warning: ...` lines as they come.
@@ -341,7 +345,10 @@ def _warnings_as_lines(*categories: type[Warning]) -> Any:
             line: str | None = None,
         ) -> None:
             if issubclass(category, categories):
-                _warn(message)
+                key = (category.__name__, " ".join(str(message).split()))
+                if key not in _SHOWN:  # a check repeated by the run says it once
+                    _SHOWN.add(key)
+                    _warn(message)
             else:
                 outer(message, category, filename, lineno, file, line)
 
@@ -362,13 +369,30 @@ def _load(args: argparse.Namespace) -> Any:
 # ---------------------------------------------------------------- commands
 
 
+def _validated(args: argparse.Namespace, *, video: bool) -> tuple[Any, Any, Any]:
+    """Load the scenario and make every pre-run check, as `run` and `check` both do.
+
+    Returns:
+        (scenario, memory estimate, shape cache holding the built targets).
+    """
+    from swarm_pymunk.input import budget
+    from swarm_pymunk.run.sim import preflight
+    from swarm_pymunk.shapes.build import ShapeCache
+
+    scenario = _load(args)
+    estimate = budget.run_estimate(scenario, video=video, streamed=True)
+    budget.check(estimate, budget.memory_limit(args.memory_limit))
+    shapes = ShapeCache()
+    with _warnings_as_lines(ScenarioWarning):
+        preflight(scenario, shapes)  # starts, obstacles, walls, G_d: what `run` refuses
+    return scenario, estimate, shapes
+
+
 def _check(args: argparse.Namespace) -> int:
     from swarm_pymunk.input import budget
     from swarm_pymunk.input.checks import assumption_report
 
-    scenario = _load(args)
-    estimate = budget.run_estimate(scenario, video=True, streamed=True)
-    budget.check(estimate, budget.memory_limit(args.memory_limit))
+    scenario, estimate, _ = _validated(args, video=True)
     lines, problems = assumption_report(scenario)
     print(f"{args.scenario}: valid scenario '{scenario.name}'")
     for line in lines:
@@ -387,13 +411,9 @@ def _run(args: argparse.Namespace) -> int:
     from swarm_pymunk.results.result import discard_run, mark_ended, mark_running
     from swarm_pymunk.run.sim import simulate
 
-    scenario = _load(args)
     video = args.video or "mp4"
+    scenario, _, shapes = _validated(args, video=video != "none")
     out = Path(args.out) if args.out else Path("renders") / scenario.name
-    budget.check(
-        budget.run_estimate(scenario, video=video != "none", streamed=True),
-        budget.memory_limit(args.memory_limit),
-    )
     budget.check_disk(scenario, out)
     if video != "none":
         budget.check_video(scenario.duration, scenario.render.fps, scenario.render.speed)
@@ -402,7 +422,8 @@ def _run(args: argparse.Namespace) -> int:
     created = resultdir.claim(out)
     mark_running(out, scenario)
     try:
-        result = simulate(scenario, progress=not args.quiet, out=out)
+        with _warnings_as_lines(ScenarioWarning):  # those of the checks are not repeated
+            result = simulate(scenario, progress=not args.quiet, out=out, shape_cache=shapes)
     except InputError:  # an infeasible start: nothing ran, leave nothing behind
         discard_run(out, created)
         raise

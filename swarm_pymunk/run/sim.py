@@ -104,6 +104,20 @@ def prepare(
     )
 
 
+def preflight(scenario: Scenario, shape_cache: ShapeCache | None = None) -> Setup:
+    """Every check a run makes before its first step, without running: the one place.
+
+    `run` and `check`, each run of a sweep's expansion and of an atlas call it, so that what
+    `check` calls valid, `run` runs: start positions drawn from the scenario's seed (not
+    overlapping each other, an obstacle or outside the walls), G_d feasible at the start
+    (every edge below ε), the targets built.
+
+    Raises:
+        ScenarioError: the first problem found, as `run` reports it.
+    """
+    return prepare(scenario, np.random.default_rng(scenario.seed), shape_cache)
+
+
 def _check_start(scenario: Scenario, start: np.ndarray, radii: np.ndarray) -> None:
     """Raise ScenarioError when robots overlap each other, an obstacle or the walls."""
     bad = overlapping_pairs(start, radii)

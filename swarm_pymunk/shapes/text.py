@@ -5,6 +5,8 @@ matplotlib is imported inside the functions, so importing this module costs noth
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from swarm_pymunk.input.files import regular_file_problem
@@ -66,18 +68,55 @@ def text_contours(text: str, font: str = "DejaVu Sans") -> list[np.ndarray]:
             glyph for (named, with installed fonts that have them): never a placeholder box.
     """
     from matplotlib.font_manager import FontProperties
-    from matplotlib.path import Path
     from matplotlib.textpath import TextPath
 
     if not text.strip():
         raise ShapeInputError("text", f"expected visible characters, got {text!r}")
+    lines = text_lines(text)
     path_to_font = font_file(font)
     missing = missing_characters(text, path_to_font)
     if missing:
         raise ShapeInputError("text", _missing_message(missing, font))
     prop = FontProperties(fname=path_to_font)
-    path = TextPath((0.0, 0.0), text, size=1.0, prop=prop)
     contours: list[np.ndarray] = []
+    for k, line in enumerate(lines):
+        if line.strip():  # `\$`: a dollar sign is drawn as itself, never as mathtext
+            where = (0.0, -LINE_SPACING * k)
+            path = TextPath(where, line.replace("$", r"\$"), size=1.0, prop=prop, usetex=False)
+            _glyph_contours(path, contours)
+    if not contours:
+        raise ShapeInputError("text", f"no glyph outlines for {text!r} in font {font!r}")
+    return contours
+
+
+LINE_SPACING = 1.2
+"""Distance between the baselines of two lines of a text shape, em."""
+
+
+def text_lines(text: str) -> list[str]:
+    """The lines of a text shape: a newline (or CR LF) starts a second line.
+
+    Raises:
+        ShapeInputError("text", ...): a tab or another control character (it has no glyph:
+            a viewer shows a box or nothing, and the shape would differ from the text).
+    """
+    lines = text.replace("\r\n", "\n").split("\n")
+    for k, line in enumerate(lines):
+        for c in line:
+            if c == "\t" or (ord(c) < 32 or 0x7F <= ord(c) < 0xA0):
+                name = "a tab" if c == "\t" else f"the control character U+{ord(c):04X}"
+                raise ShapeInputError(
+                    "text",
+                    f"line {k + 1} of the text holds {name}, which has no glyph: use spaces "
+                    "(a newline starts a second line)",
+                )
+    return lines
+
+
+def _glyph_contours(path: Any, contours: list[np.ndarray]) -> None:
+    """Append the closed outlines of a matplotlib TextPath to `contours` (sampled arcs)."""
+    from matplotlib.path import Path
+
     current: list[np.ndarray] = []
     t = np.linspace(0.0, 1.0, _SAMPLES_PER_CURVE + 1)[1:]
     for segment, code in path.iter_bezier():
@@ -92,9 +131,6 @@ def text_contours(text: str, font: str = "DejaVu Sans") -> list[np.ndarray]:
         else:  # CURVE3 / CURVE4
             current.append(segment(t))
     _flush(current, contours)
-    if not contours:
-        raise ShapeInputError("text", f"no glyph outlines for {text!r} in font {font!r}")
-    return contours
 
 
 def missing_characters(text: str, path: str) -> list[str]:

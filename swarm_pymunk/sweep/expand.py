@@ -316,6 +316,7 @@ class _Resolver:
         self.caught: dict[str, int] = {}
         self.skipped = 0
         self.resolved = 0
+        self.shapes: Any = None  # a ShapeCache, made on the first run checked
 
     def __call__(self, swept: dict[str, Any], seed: int) -> RunSpec | None:
         """The run of these swept values and seed; None when skipped as invalid."""
@@ -329,6 +330,7 @@ class _Resolver:
             with warnings.catch_warnings(record=True) as got:
                 warnings.simplefilter("always")
                 scenario = self.load(overrides)
+                self._preflight(scenario)
             for message in dict.fromkeys(str(w.message) for w in got):  # once per run
                 self.caught[message] = self.caught.get(message, 0) + 1
         except ScenarioError as exc:
@@ -344,6 +346,15 @@ class _Resolver:
             version=self.version,
             memory=run_estimate(scenario, video=video).total,
         )
+
+    def _preflight(self, scenario: Scenario) -> None:
+        """The run's own pre-run checks (`run.sim.preflight`): an infeasible start is invalid."""
+        from swarm_pymunk.run.sim import preflight
+        from swarm_pymunk.shapes.build import ShapeCache
+
+        if self.shapes is None:
+            self.shapes = ShapeCache()
+        preflight(scenario, self.shapes)
 
     def _invalid(
         self, swept: dict[str, Any], overrides: dict[str, Any], seed: int, exc: ScenarioError
