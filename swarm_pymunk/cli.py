@@ -487,6 +487,11 @@ def _render(args: argparse.Namespace) -> int:
         size = parse_size(args.size)
     except ValueError as exc:
         raise InputError(f"--{exc}") from None
+    if size is not None and not args.gif and (size[0] % 2 or size[1] % 2):
+        w, h = size
+        _warn(
+            f"--size {w}x{h}: an MP4 video needs even sides and is written {w - w % 2}x{h - h % 2}"
+        )
     render = result.scenario.render
     duration = float(result.times[-1] - result.times[0]) if len(result.times) else 0.0
     budget.check_video(duration, args.fps or render.fps, render.speed)

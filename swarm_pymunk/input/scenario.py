@@ -445,3 +445,26 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
             )
     if not math.isfinite(scenario.duration / dt) or scenario.duration / dt > 1e9:
         fail(("duration",), f"expected at most 1e9 physics steps, got {scenario.duration / dt:g}")
+    _warn_rounded(scenario)
+
+
+def _warn_rounded(scenario: Scenario) -> None:
+    """Say so where the run rounds a value: a duration between steps, an odd video size."""
+    dt, duration = scenario.physics.dt, scenario.duration
+    steps = scenario.n_steps
+    if abs(steps * dt - duration) > 1e-9 * max(1.0, duration):
+        warnings.warn(
+            f"duration = {duration} s is not a multiple of physics.dt = {dt} s: the run takes "
+            f"{steps:,} steps and ends at {steps * dt:.10g} s",
+            ScenarioWarning,
+            stacklevel=4,
+        )
+    size = scenario.render.size
+    if size is not None and (size[0] % 2 or size[1] % 2):
+        w, h = size
+        warnings.warn(
+            f"render.size = {w}x{h}: an MP4 video needs even sides and is written "
+            f"{max(w - w % 2, 2)}x{max(h - h % 2, 2)} (a GIF keeps {w}x{h})",
+            ScenarioWarning,
+            stacklevel=4,
+        )

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from swarm_pymunk.schema.common import (
     FiniteFloat,
@@ -16,6 +16,7 @@ from swarm_pymunk.schema.common import (
     integer,
     number,
 )
+from swarm_pymunk.schema.polygon import check_simple
 
 SuperExponent = number(ge=2.0, le=32.0)
 Amplitude = number(ge=0.0, lt=1.0)
@@ -150,7 +151,16 @@ class PolygonShape(_Outlined):
     """A closed simple polygon, resampled and smoothed through a thin-plate spline."""
 
     kind: Literal["polygon"]
-    points: list[Vec2] = Field(min_length=3, description="Vertices in order, [x, y] m (>= 3).")
+    points: list[Vec2] = Field(
+        min_length=3,
+        description="Vertices in order around the outline, [x, y] m (3 to 5,000); edges that "
+        "cross or fold back are an error naming them.",
+    )
+
+    @field_validator("points")
+    @classmethod
+    def _simple(cls, points: list[Vec2]) -> list[Vec2]:
+        return check_simple(points)
 
 
 MAX_TEXT_CHARACTERS = 1000
