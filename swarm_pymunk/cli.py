@@ -379,12 +379,14 @@ def _validated(args: argparse.Namespace, *, video: bool) -> tuple[Any, Any, Any]
     from swarm_pymunk.run.sim import preflight
     from swarm_pymunk.shapes.build import ShapeCache
 
-    scenario = _load(args)
-    estimate = budget.run_estimate(scenario, video=video, streamed=True)
-    budget.check(estimate, budget.memory_limit(args.memory_limit))
-    shapes = ShapeCache()
-    with _warnings_as_lines(ScenarioWarning):
-        preflight(scenario, shapes)  # starts, obstacles, walls, G_d: what `run` refuses
+    limit = budget.memory_limit(args.memory_limit)
+    with budget.limited(limit):  # a shape's fit (while loading: range auto) obeys it too
+        scenario = _load(args)
+        estimate = budget.run_estimate(scenario, video=video, streamed=True)
+        budget.check(estimate, limit)
+        shapes = ShapeCache()
+        with _warnings_as_lines(ScenarioWarning):
+            preflight(scenario, shapes)  # starts, obstacles, walls, G_d: what `run` refuses
     return scenario, estimate, shapes
 
 

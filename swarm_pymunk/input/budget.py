@@ -18,6 +18,9 @@ The terms of one run:
   the peak resident memory of a 100,000-robot run).
 * `images` — the mask images of image shapes, by pixels (8 bytes of grey per pixel, four
   copies while contouring); `shapes.image` refuses a mask above MAX_IMAGE_PIXELS anyway.
+* `shape fit` — a thin-plate-spline fit holds TPS_COPIES dense (m+3)² float64 matrices for
+  m constraints (1 GiB at m = 6,000); m is known only once the outline is read, so the fit
+  checks it against the limit in force (`limited`, `check_fit`) before allocating.
 * `video` — one frame buffer per pixel of `render.size` (RGBA, a few copies) when a video
   is made.
 
@@ -39,6 +42,9 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 
 from swarm_pymunk.errors import InputError
@@ -54,6 +60,9 @@ __all__ = [
     "Estimate",
     "check",
     "check_disk",
+    "check_fit",
+    "limited",
+    "tps_fit_bytes",
     "check_video",
     "disk_bytes",
     "expansion_estimate",
@@ -298,6 +307,41 @@ def check(estimate: Estimate, limit: int | None, what: str = "the run") -> None:
         f"{estimate.advice}; or raise the limit with --memory-limit SIZE or "
         f"{MEMORY_LIMIT_ENV}=SIZE (e.g. 32G, or none)"
     )
+
+
+_LIMIT: ContextVar[int | None] = ContextVar("swarm_pymunk_memory_limit", default=None)
+"""The limit the command set for what it runs now (`limited`); None outside a command."""
+TPS_COPIES = 3
+"""Dense (m+3)² float64 matrices a TPS fit holds at its peak: the system, its LU factors and
+the solver's work copy (measured: 854 MiB peak for 5,940 constraints, 3 × 282 MiB)."""
+
+
+@contextmanager
+def limited(limit: int | None) -> Iterator[None]:
+    """Within the block, allocations checked at their site (`check_fit`) obey `limit`."""
+    token = _LIMIT.set(limit)
+    try:
+        yield
+    finally:
+        _LIMIT.reset(token)
+
+
+def tps_fit_bytes(n_points: int) -> int:
+    """Peak bytes of fitting a thin-plate spline through `n_points` constraints."""
+    return TPS_COPIES * 8 * (int(n_points) + 3) ** 2
+
+
+def check_fit(n_points: int, key: str = "shape") -> None:
+    """Raise BudgetError when a TPS fit of `n_points` would exceed the limit in force.
+
+    Checked where the fit's size is first known (the constraints are placed), before the
+    matrix is allocated: the run's estimate cannot count it before the outline is read.
+    """
+    estimate = Estimate(
+        {f"{key} fit ({n_points:,} constraints)": tps_fit_bytes(n_points)},
+        f"use a larger {key}.spacing (fewer boundary points)",
+    )
+    check(estimate, _LIMIT.get(), f"the fit of {key}")
 
 
 def video_frames(duration: float, fps: float, speed: float) -> float:

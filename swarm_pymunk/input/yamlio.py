@@ -157,6 +157,8 @@ def _check_events(text: str, source: str) -> None:
             count += 1
             if ev.anchor is not None:
                 sizes[ev.anchor] = 1
+            if not ev.style and ev.tag is None:  # plain (libyaml: "", PyYAML: None)
+                _check_yaml12(ev.value, line, source)
         elif isinstance(ev, yaml.AliasEvent):
             if any(anchor == ev.anchor for anchor, _ in stack):
                 raise ScenarioError(
@@ -170,6 +172,39 @@ def _check_events(text: str, source: str) -> None:
                 line,
                 source,
             )
+
+
+_OCTAL_11 = re.compile(r"[-+]?0[0-9_]+")
+_BASE60_11 = re.compile(r"[-+]?[1-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?")
+
+
+def _check_yaml12(value: str, line: int | None, source: str) -> None:
+    """Refuse a plain number that YAML 1.1 (PyYAML) and YAML 1.2 read differently.
+
+    `010` is 8 in YAML 1.1 (octal) and 10 in YAML 1.2; `1:30` is 90 in YAML 1.1 (base 60)
+    and the text "1:30" in YAML 1.2. Either is refused with both readings, never guessed.
+    """
+    if _OCTAL_11.fullmatch(value):
+        digits = value.replace("_", "").lstrip("+-")
+        sign = "-" if value.startswith("-") else ""
+        octal = f"{sign}{int(digits, 8)}" if set(digits) <= set("01234567") else "an error"
+        raise ScenarioError(
+            "",
+            f"{value} is ambiguous: YAML 1.1 reads it as the octal {octal}, YAML 1.2 as "
+            f"{sign}{int(digits)}: write it without the leading zero (or 0o{digits.lstrip('0')} "
+            "for octal)",
+            line,
+            source,
+        )
+    if _BASE60_11.fullmatch(value):
+        raise ScenarioError(
+            "",
+            f"{value} is ambiguous: YAML 1.1 reads it as a base-60 number "
+            f"({yaml.safe_load(value)}), YAML 1.2 as text: write the number (seconds), or "
+            "quote it",
+            line,
+            source,
+        )
 
 
 def _collect_lines(root: yaml.Node, source: str) -> Lines:
