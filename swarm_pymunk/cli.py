@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import sys
 import traceback
@@ -519,6 +520,11 @@ def _render(args: argparse.Namespace) -> int:
 def _shape(args: argparse.Namespace) -> int:
     from swarm_pymunk.render.shapeplot import plot_scenario_shapes, shape_target
 
+    if args.out is not None:  # before the fit, which can take long
+        try:
+            _writable_file(shape_target(args.out, "scenario"), "--out")
+        except ValueError as exc:
+            raise InputError(str(exc)) from None
     scenario = _load(args)
     try:
         target = shape_target(args.out, scenario.name)
@@ -526,6 +532,26 @@ def _shape(args: argparse.Namespace) -> int:
         raise InputError(str(exc)) from None
     print(plot_scenario_shapes(scenario, target))
     return 0
+
+
+def _writable_file(target: Path, flag: str) -> None:
+    """Refuse an output file that cannot be written, before any work (exit 2).
+
+    Raises:
+        InputError: `target` is a directory, a device or another non-regular file, or lies
+            under a file, or in a directory this user cannot write.
+    """
+    if target.is_dir():
+        raise InputError(f"{flag} {target}: is a directory, expected a file")
+    if target.exists() and not target.is_file():
+        raise InputError(f"{flag} {target}: not a regular file (a device, FIFO or socket)")
+    parent = target.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise InputError(f"{flag} {target}: {parent} is not a directory")
+    if not os.access(parent, os.W_OK):
+        raise InputError(f"{flag} {target}: cannot write in {parent} (permission denied)")
 
 
 def _sweep(args: argparse.Namespace) -> int:
@@ -659,6 +685,8 @@ def _bench(args: argparse.Namespace) -> int:
         ) from None
     if not sizes or min(sizes) < 2 or max(sizes) > 1_000_000:
         raise InputError(f"--sizes: expected robot counts from 2 to 1,000,000, got {args.sizes!r}")
+    if args.json:  # before the bench, which takes minutes
+        _writable_file(Path(args.json), "--json")
     report = run_bench(sizes)
     for line in bench_lines(report):
         print(line)

@@ -25,7 +25,13 @@ from pydantic import ValidationError
 
 from swarm_pymunk.errors import ScenarioError, ScenarioWarning, did_you_mean
 from swarm_pymunk.input.yamlio import Lines, dotted, line_of, parse_yaml, read_yaml_file
-from swarm_pymunk.schema.scenario import ObstacleRepulsion, Proximity, Repulsion, Scenario
+from swarm_pymunk.schema.scenario import (
+    ObstacleRepulsion,
+    Proximity,
+    RemoveRobots,
+    Repulsion,
+    Scenario,
+)
 from swarm_pymunk.schema.walk import alternatives, dict_values, list_items, models_in
 
 __all__ = [
@@ -446,6 +452,52 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
     if not math.isfinite(scenario.duration / dt) or scenario.duration / dt > 1e9:
         fail(("duration",), f"expected at most 1e9 physics steps, got {scenario.duration / dt:g}")
     _warn_rounded(scenario)
+    _check_sequences(scenario, fail)
+
+
+def _check_sequences(scenario: Scenario, fail: Any) -> None:
+    """Duplicate G_d edges, removals beyond the robots left, schedule entries out of order."""
+    for i, ix in enumerate(scenario.control.interactions):
+        if isinstance(ix, Proximity) and not isinstance(ix.graph, str):
+            seen: dict[tuple[int, int], int] = {}
+            for k, (a, b) in enumerate(ix.graph.edges):
+                first = seen.setdefault((min(a, b), max(a, b)), k)
+                if first != k:  # counted twice, the edge's force would double
+                    fail(
+                        ("control", "interactions", i, "graph", "edges", k),
+                        f"[{a}, {b}] repeats edge {first} (G_d is a set of undirected edges)",
+                    )
+    left = scenario.robots.count
+    order = sorted(range(len(scenario.events)), key=lambda k: scenario.events[k].at)
+    for k in order:
+        ev = scenario.events[k]
+        if isinstance(ev, RemoveRobots):
+            removed = ev.count if ev.count is not None else len(set(ev.robots or []))
+            if removed >= left:
+                key = "count" if ev.count is not None else "robots"
+                fail(
+                    ("events", k, key),
+                    f"removes {removed} robots at {ev.at} s, but {left} are left then "
+                    "(at least one must remain)",
+                )
+            left -= removed
+    last = 0.0
+    for k, entry in enumerate(scenario.schedule):
+        if isinstance(entry.at, int | float):
+            if entry.at < last:
+                fail(
+                    ("schedule", k, "at"),
+                    f"expected at least {last} s (the previous entry's time), got {entry.at}: "
+                    "list the entries in time order",
+                )
+            if entry.at > scenario.duration:
+                warnings.warn(
+                    f"schedule.{k}.at = {entry.at} is after the end of the run "
+                    f"({scenario.duration} s): that target is never used",
+                    ScenarioWarning,
+                    stacklevel=4,
+                )
+            last = float(entry.at)
 
 
 def _warn_rounded(scenario: Scenario) -> None:

@@ -283,6 +283,11 @@ def simulate(
             (`out/trajectory.zarr`, memory bounded by one chunk; `Result.save(out)` then
             writes only the rest). Without it the frames are kept in memory.
     """
+    if not isinstance(scenario, Scenario):  # e.g. a path: the Python API checks its argument
+        raise TypeError(
+            f"simulate() expects a Scenario, got {type(scenario).__name__} {scenario!r:.80}: "
+            "use simulate(load_scenario(path))"
+        )
     wall0 = time.perf_counter()
     rng = np.random.default_rng(scenario.seed)
     setup = prepare(scenario, rng, shape_cache)
