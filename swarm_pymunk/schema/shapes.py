@@ -174,7 +174,8 @@ class TextShape(_Outlined):
     text: str = Field(
         min_length=1,
         max_length=MAX_TEXT_CHARACTERS,
-        description=f"The string to draw (one line, at most {MAX_TEXT_CHARACTERS} characters).",
+        description=f"The string to draw (at most {MAX_TEXT_CHARACTERS} characters; a newline "
+        "starts a second line, a tab is an error, a $ is drawn as itself).",
     )
     height: Length = Field(description="Height of the text's bounding box, m.")
     center: Vec2 = Field((0.0, 0.0), description="Centre of the bounding box, m.")
