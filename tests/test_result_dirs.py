@@ -134,3 +134,58 @@ def test_default_directories_of_names_with_one_slug_do_not_collide(tmp_path):
     assert len(made) == 2, made
     names = {manifest(tmp_path / "renders" / m)["name"] for m in made}
     assert len(names) == 2, names
+
+
+def test_a_result_directory_is_self_contained(tmp_path):
+    """The mask a run read is copied in: render and a rerun need nothing outside it."""
+    import shutil
+
+    from PIL import Image
+
+    src = tmp_path / "src"
+    src.mkdir()
+    im = Image.new("L", (64, 64), 255)
+    im.paste(0, (8, 8, 40, 56))
+    im.save(src / "mask.png")
+    path = write(src, shape={"kind": "image", "path": "mask.png", "height": 8.0})
+    res = tmp_path / "res"
+    r = cli("run", path, "--out", str(res), "--video", "none", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    copies = [n for n in manifest(res)["files"] if n.startswith("input-")]
+    assert len(copies) == 1 and (res / copies[0]).read_bytes() == (src / "mask.png").read_bytes()
+    assert f"path: {copies[0]}" in (res / "scenario.yaml").read_text()
+    Image.new("L", (64, 64), 255).save(src / "mask.png")  # the original changes (now empty) ...
+    r = cli("render", str(res), "--gif", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr  # ... the render draws the mask the run used
+    shutil.rmtree(src)  # ... and then goes
+    moved = tmp_path / "elsewhere"
+    shutil.move(res, moved)
+    again = cli(
+        "run",
+        str(moved / "scenario.yaml"),
+        "--out",
+        str(tmp_path / "again"),
+        "--video",
+        "none",
+        "--quiet",
+        cwd=tmp_path,
+    )
+    assert again.returncode == 0, again.stderr
+    a = json.loads((moved / "metrics.json").read_text())
+    b = json.loads((tmp_path / "again" / "metrics.json").read_text())
+    assert a["boundary_error_max"] == b["boundary_error_max"]  # the same run, from the copy
+
+
+def test_a_changed_input_copy_is_refused(tmp_path):
+    from PIL import Image
+
+    im = Image.new("L", (64, 64), 255)
+    im.paste(0, (8, 8, 40, 56))
+    im.save(tmp_path / "mask.png")
+    path = write(tmp_path, shape={"kind": "image", "path": "mask.png", "height": 8.0})
+    res = tmp_path / "res"
+    assert cli("run", path, "--out", str(res), "--video", "none", cwd=tmp_path).returncode == 0
+    (copy,) = [n for n in manifest(res)["files"] if n.startswith("input-")]
+    Image.new("L", (64, 64), 255).save(res / copy)
+    r = cli("render", str(res), "--quiet", cwd=tmp_path)
+    assert r.returncode == 2 and "does not match manifest.json" in one_error_line(r), r.stderr

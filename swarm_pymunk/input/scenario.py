@@ -40,6 +40,7 @@ __all__ = [
     "ScenarioWarning",
     "apply_overrides",
     "default_name",
+    "dump_data",
     "dump_scenario",
     "error_key_path",
     "load_scenario",
@@ -305,11 +306,14 @@ def resolved_data(scenario: Scenario) -> dict[str, Any]:
 
 def dump_scenario(scenario: Scenario) -> str:
     """The fully resolved scenario as YAML (every default written out; `resolved_data`)."""
+    return dump_data(resolved_data(scenario))
+
+
+def dump_data(data: dict[str, Any]) -> str:
+    """Resolved scenario data as YAML, as `dump_scenario` writes it."""
     # libyaml's dumper when present: about 10x faster (sweeps dump every run), same text
     dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
-    return yaml.dump(
-        resolved_data(scenario), Dumper=dumper, sort_keys=False, default_flow_style=None, width=100
-    )
+    return yaml.dump(data, Dumper=dumper, sort_keys=False, default_flow_style=None, width=100)
 
 
 def _check_keys(

@@ -142,16 +142,17 @@ class Result:
             ResultDirError: `directory` is a file, or a non-empty directory that is not a
                 result directory.
         """
-        from swarm_pymunk.input.scenario import dump_scenario
+        from swarm_pymunk.results.inputs import copy_inputs, directory_scenario
         from swarm_pymunk.results.storeio import store_records, write_store
 
         out = Path(directory)
         root = out / STORE
-        text = dump_scenario(self.scenario)
+        text, copies = directory_scenario(self.scenario)
         if not _same_path(self.store, root):
             resultdir.claim(out)
             write_store(root, self, bound_to=hashlib.sha256(text.encode()).hexdigest())
         files = {
+            **copy_inputs(out, copies),
             "scenario.yaml": resultdir.write_atomic(out / "scenario.yaml", text),
             "metrics.json": resultdir.write_atomic(out / "metrics.json", _json(self.metrics)),
             "events.json": resultdir.write_atomic(out / "events.json", _json(self.events)),
@@ -189,7 +190,10 @@ class Result:
         elif isinstance(files, dict) and NPZ in files and STORE not in files:
             result = _load_npz(cls, src, manifest)
         else:
-            resultdir.verify(src, manifest, (*resultdir.DATA_FILES, resultdir.LEDGER))
+            from swarm_pymunk.results.inputs import input_names
+
+            own = input_names(files) if isinstance(files, dict) else []
+            resultdir.verify(src, manifest, (*resultdir.DATA_FILES, resultdir.LEDGER, *own))
             result = load_stored(cls, src, manifest)
         result.directory = src
         return result
@@ -274,11 +278,13 @@ def mark_running(directory: str | os.PathLike[str], scenario: Scenario) -> None:
     `resultdir.claim` must have made the directory ready.
     """
     from swarm_pymunk import __version__
-    from swarm_pymunk.input.scenario import dump_scenario
+    from swarm_pymunk.results.inputs import copy_inputs, directory_scenario
 
     out = Path(directory)
+    text, copies = directory_scenario(scenario)  # the inputs it reads, copied in
     files = {
-        "scenario.yaml": resultdir.write_atomic(out / "scenario.yaml", dump_scenario(scenario))
+        **copy_inputs(out, copies),
+        "scenario.yaml": resultdir.write_atomic(out / "scenario.yaml", text),
     }
     manifest = {
         "package": "swarm_pymunk",

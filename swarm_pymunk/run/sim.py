@@ -309,12 +309,12 @@ def _stream_recorder(scenario: Scenario, setup: Setup, out: Path) -> StreamRecor
     """A recorder streaming into `out/trajectory.zarr` (`out` begun as a run if it is not)."""
     import hashlib
 
-    from swarm_pymunk.input.scenario import dump_scenario
+    from swarm_pymunk.results.inputs import directory_scenario
     from swarm_pymunk.results.result import begin_run, is_begun
     from swarm_pymunk.results.store import STORE
     from swarm_pymunk.results.storeio import open_writer
 
-    sha = hashlib.sha256(dump_scenario(scenario).encode()).hexdigest()
+    sha = hashlib.sha256(directory_scenario(scenario)[0].encode()).hexdigest()
     if not is_begun(out, sha):
         begin_run(out, scenario)
     tracks, n = scenario_tracks(scenario), scenario.robots.count
