@@ -127,3 +127,21 @@ def test_simulate_checks_its_argument(tmp_path):
     )
     last = r.stderr.strip().splitlines()[-1]
     assert last.startswith("TypeError: simulate() expects a Scenario, got str 'x.yaml'"), last
+
+
+def test_had_no_effect_names_contacts_only_for_contact_keys():
+    from swarm_pymunk.sweep.effects import describe, factor_effect
+
+    def row(seed, value):
+        return {
+            "seed": seed, "k": value, "contacts": 0, "fingerprint": f"{seed}",
+            "success": True, "status": "completed", "boundary_error_max": 0.1,
+        }  # fmt: skip
+
+    rows = [row(s, v) for s in (0, 1) for v in (1.0, 2.0)]
+    for key in ("robots.friction", "obstacles.0.elasticity", "physics.collisions"):
+        text = describe(key, factor_effect(rows, "k"), key=key)
+        assert "0 contacts in every run" in text, text
+    for key in ("sensing.noise_std", "physics.floor_friction", "robots.model.wheel_friction"):
+        text = describe(key, factor_effect(rows, "k"), key=key)
+        assert "had no effect" in text and "contacts" not in text, text

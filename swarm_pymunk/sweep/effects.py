@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+import re
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -51,6 +52,37 @@ EXPLAINERS = (
     ("exploration_kicks", "exploration kicks"),
 )
 """Counters that explain a factor doing nothing when they are 0 (metric, words)."""
+
+_CONTACT_KEY = re.compile(r"(?:^|\.)(?:friction|elasticity|collisions)$")
+"""Keys that act through contacts: a body's or an obstacle's friction and elasticity, or
+collisions on or off (not `floor_friction`, nor a diff-drive's `wheel_friction`)."""
+
+
+def _contact(key: str) -> bool:
+    return _CONTACT_KEY.search(key) is not None
+
+
+_EXPLAINS: dict[str, Callable[[str], bool]] = {
+    "contacts": _contact,
+    "contacts_robot_robot": _contact,
+    "contacts_robot_obstacle": _contact,
+    "max_penetration": _contact,
+    "repulsion_clips": lambda k: k.startswith("control."),
+    "proximity_clips": lambda k: k.startswith("control."),
+    "obstacle_clips": lambda k: k.startswith(("control.", "obstacles", "arena")),
+    "exploration_kicks": lambda k: k.startswith("control."),
+}
+
+
+def explains(metric: str, key: str) -> bool:
+    """Whether a zero `metric` can explain why the factor `key` did nothing.
+
+    A `key` that is not a dotted scenario key (a label, or '') is explained by any.
+    """
+    if not re.fullmatch(r"[a-z_][a-z0-9_]*(?:\.[A-Za-z0-9_-]+)*", key):
+        return True
+    return bool(_EXPLAINS.get(metric, lambda _: True)(key))
+
 
 _VOLATILE = {"run_id", "seed", "wall_time", "task_time", "traceback", "warnings", "host"}
 
@@ -164,6 +196,8 @@ def _reason(effect: Effect, key: str = "") -> str:
     if warned:
         return warned
     for metric, words in EXPLAINERS:
+        if not explains(metric, key):
+            continue
         idle = [r.get(metric) for r in effect.idle]
         if not idle or any(v not in (0, 0.0) for v in idle):
             continue
