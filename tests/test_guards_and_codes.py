@@ -145,3 +145,46 @@ def test_had_no_effect_names_contacts_only_for_contact_keys():
     for key in ("sensing.noise_std", "physics.floor_friction", "robots.model.wheel_friction"):
         text = describe(key, factor_effect(rows, "k"), key=key)
         assert "had no effect" in text and "contacts" not in text, text
+
+
+FULL_DISK = """
+import errno, sys
+import swarm_pymunk.results.resultdir as rd
+real = open
+class Full:
+    def __init__(self, f): self.f = f
+    def write(self, b): raise OSError(errno.ENOSPC, "No space left on device")
+    def __getattr__(self, k): return getattr(self.f, k)
+    def __enter__(self): return self
+    def __exit__(self, *a): self.f.close()
+def full_open(path, mode="r", *a, **k):
+    f = real(path, mode, *a, **k)
+    return Full(f) if str(path).endswith(".metrics.json.partial") else f
+rd.open = full_open  # the disk fills when the run saves its metrics
+from swarm_pymunk.cli import main
+raise SystemExit(main(sys.argv[1:]))
+"""
+
+
+def test_a_full_disk_names_the_path_and_the_run_ends_failed(tmp_path):
+    import json
+
+    out = tmp_path / "res"
+    r = subprocess.run(
+        [sys.executable, "-c", FULL_DISK, "run", scenario(tmp_path), "--video", "none",
+         "--quiet", "--out", str(out)],
+        capture_output=True, text=True, cwd=tmp_path, timeout=300,
+    )  # fmt: skip
+    assert r.returncode == 1, r.stderr
+    line = one_error_line(r)
+    assert line == f"error: No space left on device: {out / 'metrics.json'}", line
+    assert json.loads((out / "manifest.json").read_text())["status"] == "failed"
+    assert not list(out.glob(".*.partial"))
+
+
+def test_the_disk_guard_counts_the_metadata(tmp_path):
+    from swarm_pymunk import load_scenario
+    from swarm_pymunk.input import budget
+
+    sc = load_scenario(scenario(tmp_path))
+    assert budget.metadata_bytes(sc) >= budget.METADATA_BYTES > 0

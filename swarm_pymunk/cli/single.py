@@ -90,7 +90,7 @@ def _run(args: argparse.Namespace) -> int:
     except Exception as exc:
         mark_ended(out, "failed", f"{type(exc).__name__}: {' '.join(str(exc).split())}")
         raise
-    result.save(out)
+    _save(result, out)
     for warning in result.warnings:  # e.g. contact that did not hold (deep overlaps)
         _warn(warning)
     written, render_failed = [], False
@@ -102,6 +102,21 @@ def _run(args: argparse.Namespace) -> int:
         print(f"error: run {result.status}: {result.reason} (kept in {out}/)", file=sys.stderr)
         return 1
     return 1 if render_failed else 0
+
+
+def _save(result: Any, out: Path) -> None:
+    """Save the run; a save that fails (a full disk) ends the run `failed`, not `running`."""
+    from swarm_pymunk.results.result import mark_ended
+
+    try:
+        result.save(out)
+    except OSError as exc:
+        where = f" ({exc.filename})" if exc.filename else ""
+        try:
+            mark_ended(out, "failed", f"saving failed: {exc.strerror or exc}{where}")
+        except OSError:
+            pass  # the manifest cannot be written either: a reader refuses it as unfinished
+        raise
 
 
 def _write_outputs(result: Any, out: Path, video: str, *, quiet: bool) -> tuple[list[Path], bool]:

@@ -213,8 +213,27 @@ def disk_bytes(scenario: Scenario) -> int:
     return frames * _frame_bytes(scenario) + files * FILE_BLOCK
 
 
+METADATA_BYTES = 4 * 2**20
+"""Bound on a result directory's files besides the trajectory and the video: manifest,
+scenario.yaml, metrics.json, events.json, the store's ledger, final.png and metrics.png
+(each figure a few hundred KiB at most)."""
+
+
+def metadata_bytes(scenario: Scenario) -> int:
+    """Bytes of a result directory's files besides the trajectory and the video.
+
+    METADATA_BYTES, plus the input files copied in (mask images, font files).
+    """
+    from swarm_pymunk.results.inputs import directory_scenario
+
+    copies = directory_scenario(scenario)[1]
+    return METADATA_BYTES + sum(p.stat().st_size for p in copies.values())
+
+
 def check_disk(scenario: Scenario, directory: os.PathLike[str] | str) -> int:
-    """Raise BudgetError when `disk_bytes` exceeds the free space at `directory`; the bound.
+    """Raise BudgetError when the run's files exceed the free space at `directory`; the bound.
+
+    The files: `disk_bytes` of trajectory and `metadata_bytes` of everything else.
 
     The nearest existing parent is asked (the directory may not exist yet); a file system
     that reports no size at all (/proc, some network mounts) is not judged.
@@ -222,7 +241,7 @@ def check_disk(scenario: Scenario, directory: os.PathLike[str] | str) -> int:
     import shutil
     from pathlib import Path
 
-    need = disk_bytes(scenario)
+    need = disk_bytes(scenario) + metadata_bytes(scenario)
     where = Path(directory).absolute()
     while not where.exists() and where != where.parent:
         where = where.parent
@@ -230,8 +249,9 @@ def check_disk(scenario: Scenario, directory: os.PathLike[str] | str) -> int:
     free = usage.free
     if usage.total and need > free:
         raise BudgetError(
-            f"the run would write up to {format_bytes(need)} to {directory} (before "
-            f"compression), more than the {format_bytes(free)} free there: record fewer frames "
+            f"the run would write up to {format_bytes(need)} to {directory} (trajectory before "
+            f"compression, figures and metadata), more than the {format_bytes(free)} free "
+            "there: record fewer frames "
             f"(record.every, now {scenario.record.every:g} s), "
             + ("drop velocities (record.velocities: false), " if scenario.record.velocities else "")
             + ("drop forces (record.forces: false), " if scenario.record.forces else "")

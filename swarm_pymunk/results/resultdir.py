@@ -86,14 +86,20 @@ def write_atomic(path: Path, content: bytes | str | Callable[[IO[bytes]], None])
         {"size": bytes, "sha256": hex} of what was written.
     """
     tmp = _partial(path)
-    with open(tmp, "wb") as fh:
-        if callable(content):
-            content(fh)
-        else:
-            fh.write(content.encode() if isinstance(content, str) else content)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as fh:
+            if callable(content):
+                content(fh)
+            else:
+                fh.write(content.encode() if isinstance(content, str) else content)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:  # a full disk, a quota: no partial file left, the path named
+        tmp.unlink(missing_ok=True)
+        if exc.filename:
+            raise
+        raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
     return file_record(path)
 
 
