@@ -189,3 +189,14 @@ def test_a_changed_input_copy_is_refused(tmp_path):
     Image.new("L", (64, 64), 255).save(res / copy)
     r = cli("render", str(res), "--quiet", cwd=tmp_path)
     assert r.returncode == 2 and "does not match manifest.json" in one_error_line(r), r.stderr
+
+
+def test_a_sweep_onto_an_atlas_directory_is_refused(tmp_path):
+    from swarm_pymunk.results.resultdir import ATLAS_MARK
+
+    out = tmp_path / "atlas"
+    out.mkdir()
+    (out / ATLAS_MARK).touch()  # as an atlas marks its directory before its first run
+    r = _sweep(tmp_path, out)
+    assert r.returncode == 2 and "holds an atlas (not a sweep)" in one_error_line(r), r.stderr
+    assert not (out / "results.sqlite").exists()

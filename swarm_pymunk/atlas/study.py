@@ -250,6 +250,7 @@ def _prepare(out_dir: Path) -> None:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise SweepRuntimeError(f"cannot write the atlas in {out_dir}: {exc}") from exc
+    claim_kind(out_dir, "atlas")  # marks it as an atlas's from now on
 
 
 def _stage1(runs: _Runs, factors: list[Factor], result: AtlasResult) -> list[RunSpec]:

@@ -395,6 +395,8 @@ def drawn_from(manifest: dict[str, Any]) -> str:
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
 
 
+ATLAS_MARK = ".swarm-pymunk-atlas"
+"""The empty file that marks an atlas's directory from its start (`claim_kind`)."""
 KINDS = ("run", "sweep", "atlas")
 """The kinds of output directory the commands write: a result directory, a sweep's, an atlas's."""
 
@@ -402,8 +404,8 @@ KINDS = ("run", "sweep", "atlas")
 def directory_kind(directory: Path) -> str | None:
     """What `directory` holds: 'run', 'sweep', 'atlas', 'empty', 'other', or None (missing).
 
-    A run's has a swarm_pymunk manifest; a sweep's its `sweep.yaml` and store; an atlas's
-    its store (`results.sqlite`) without a sweep file.
+    A run's has a swarm_pymunk manifest; an atlas's its mark (ATLAS_MARK, written before
+    its first run) or its page; a sweep's its store (`results.sqlite`) or `sweep.yaml`.
     """
     if not directory.is_dir():
         return None
@@ -416,8 +418,10 @@ def directory_kind(directory: Path) -> str | None:
                 return "run"
         except (InputFileError, UnicodeDecodeError, json.JSONDecodeError):
             return "other"
-    if "results.sqlite" in names:
-        return "sweep" if "sweep.yaml" in names else "atlas"
+    if names & {ATLAS_MARK, "atlas.html", "atlas.png"}:
+        return "atlas"
+    if names & {"results.sqlite", "sweep.yaml"}:
+        return "sweep"
     return "other"
 
 
@@ -435,6 +439,8 @@ def claim_kind(directory: Path, kind: str, flag: str = "--out") -> None:
             f"holds {article} {found} (not {'an' if kind == 'atlas' else 'a'} {kind}): "
             f"choose another {flag}",
         )
+    if kind == "atlas" and directory.is_dir():
+        (directory / ATLAS_MARK).touch()
 
 
 def json_default(o: Any) -> Any:
