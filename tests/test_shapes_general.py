@@ -197,11 +197,9 @@ def test_polygon_smoothed_through_a_tps():
     assert shape.value(np.array([[0.0, 0.0]]))[0] < -1.0  # inside (a TPS, not a distance, there)
     g = np.linalg.norm(shape.gradient(shape.boundary_points), axis=1)
     assert 0.9 < np.median(g) < 1.15
-    bowtie = load_scenario(
-        scenario_with({"kind": "polygon", "points": [[0, 0], [2, 2], [2, 0], [0, 2]]})
-    )
-    with pytest.raises(ScenarioError, match=r"^shape\.points: edges 0 and 2 cross"):
-        scenario_shapes(bowtie)
+    bowtie = scenario_with({"kind": "polygon", "points": [[0, 0], [2, 2], [2, 0], [0, 2]]})
+    with pytest.raises(ScenarioError, match=r"^shape\.points.*edge 0 .* meets edge 2"):
+        load_scenario(bowtie)  # refused as the scenario loads, before any fit
 
 
 def test_union_is_the_min_of_disjoint_parts():

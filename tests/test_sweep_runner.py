@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import multiprocessing
 import os
 import signal
@@ -15,6 +16,7 @@ import warnings
 from pathlib import Path
 
 import pytest
+import yaml
 
 from swarm_pymunk.cli import main
 from swarm_pymunk.sweep import (
@@ -96,15 +98,23 @@ def test_run_one_rows_for_completed_failed_and_raising_runs(tmp_path: Path) -> N
     )
     spec = {
         "base": str(tmp_path / "tiny.yaml"),
-        # 1e6 at dt 0.05 blows up (ideal points: a real drive would saturate); radius 1.6 on
-        # a ring of chord 3 overlaps, so simulate raises.
-        "parameters": {"control.shape_gain": [1.0, 1.0e6], "robots.radius": [0.3, 1.6]},
+        # 1e6 at dt 0.05 blows up (ideal points: a real drive would saturate)
+        "parameters": {"control.shape_gain": [1.0, 1.0e6], "robots.radius": [0.3]},
         "overrides": {"physics.dt": 0.05, "physics.collisions": False},
         "success": {"boundary_error_max": {"max": 5.0}},
     }
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # radius 1.6 >= δ/2: a scenario warning
-        runs = expand(spec)
+    runs = expand(spec)
+    # radius 1.6 on a ring of chord 3 overlaps: the expansion refuses it (run.sim.preflight),
+    # so a run whose simulate raises is made by hand, from the first run's resolved YAML
+    data = yaml.safe_load(runs[0].scenario_yaml)
+    data["robots"]["radius"] = 1.6
+    raising = dataclasses.replace(
+        runs[0],
+        run_id="raising",
+        overrides={**runs[0].overrides, "robots.radius": 1.6},
+        scenario_yaml=yaml.safe_dump(data),
+    )
+    runs = [runs[0], raising, runs[1]]
     options = RunOptions(success=load_sweep(spec).success)
     rows = {
         (r.overrides["control.shape_gain"], r.overrides["robots.radius"]): run_one(r, options)
@@ -118,7 +128,7 @@ def test_run_one_rows_for_completed_failed_and_raising_runs(tmp_path: Path) -> N
     assert raised["status"] == "error" and raised["success"] is False
     assert raised["error"].startswith("ScenarioError: robots.start: robots 0 and 1 overlap")
     assert "\n" not in raised["error"] and "Traceback" in raised["traceback"]
-    assert raised["control.shape_gain"] == 1.0 and raised["run_id"] == runs[1].run_id
+    assert raised["control.shape_gain"] == 1.0 and raised["run_id"] == "raising"
 
 
 def test_is_success_default_and_thresholds() -> None:
@@ -304,6 +314,7 @@ def test_failing_runs_are_rows_and_the_sweep_completes(tmp_path: Path, capsys) -
         "base: ring.yaml\n"
         "parameters: {control.shape_gain: [1.0, 1.0e6], robots.radius: [0.3, 1.6]}\n"
         "overrides: {physics.dt: 0.05, physics.collisions: false}\n"  # ideal points blow up
+        "invalid: record\n"  # radius 1.6 overlaps at the start: found when expanding
     )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -326,7 +337,7 @@ def test_failing_runs_are_rows_and_the_sweep_completes(tmp_path: Path, capsys) -
     assert len(rows) == 4
     assert by[("1000000.0", "0.3")]["status"] == "failed"
     assert "blow-up" in by[("1000000.0", "0.3")]["error"]
-    assert by[("1.0", "1.6")]["status"] == "error" and "overlap" in by[("1.0", "1.6")]["error"]
+    assert by[("1.0", "1.6")]["status"] == "invalid" and "overlap" in by[("1.0", "1.6")]["error"]
     assert by[("1.0", "0.3")]["status"] == "completed"
     assert all(r["success"] == "False" for r in rows.values())  # default tolerance 0.1 m
     md = (tmp_path / "out" / "summary.md").read_text()
