@@ -18,6 +18,9 @@ The terms of one run:
   the peak resident memory of a 100,000-robot run).
 * `images` — the mask images of image shapes, by pixels (8 bytes of grey per pixel, four
   copies while contouring); `shapes.image` refuses a mask above MAX_IMAGE_PIXELS anyway.
+* `shape fit` — a thin-plate-spline fit holds TPS_COPIES dense (m+3)² float64 matrices for
+  m constraints (1 GiB at m = 6,000); m is known only once the outline is read, so the fit
+  checks it against the limit in force (`limited`, `check_fit`) before allocating.
 * `video` — one frame buffer per pixel of `render.size` (RGBA, a few copies) when a video
   is made.
 
@@ -39,6 +42,9 @@ from __future__ import annotations
 import math
 import os
 import re
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 
 from swarm_pymunk.errors import InputError
@@ -54,6 +60,9 @@ __all__ = [
     "Estimate",
     "check",
     "check_disk",
+    "check_fit",
+    "limited",
+    "tps_fit_bytes",
     "check_video",
     "disk_bytes",
     "expansion_estimate",
@@ -204,8 +213,27 @@ def disk_bytes(scenario: Scenario) -> int:
     return frames * _frame_bytes(scenario) + files * FILE_BLOCK
 
 
+METADATA_BYTES = 4 * 2**20
+"""Bound on a result directory's files besides the trajectory and the video: manifest,
+scenario.yaml, metrics.json, events.json, the store's ledger, final.png and metrics.png
+(each figure a few hundred KiB at most)."""
+
+
+def metadata_bytes(scenario: Scenario) -> int:
+    """Bytes of a result directory's files besides the trajectory and the video.
+
+    METADATA_BYTES, plus the input files copied in (mask images, font files).
+    """
+    from swarm_pymunk.results.inputs import directory_scenario
+
+    copies = directory_scenario(scenario)[1]
+    return METADATA_BYTES + sum(p.stat().st_size for p in copies.values())
+
+
 def check_disk(scenario: Scenario, directory: os.PathLike[str] | str) -> int:
-    """Raise BudgetError when `disk_bytes` exceeds the free space at `directory`; the bound.
+    """Raise BudgetError when the run's files exceed the free space at `directory`; the bound.
+
+    The files: `disk_bytes` of trajectory and `metadata_bytes` of everything else.
 
     The nearest existing parent is asked (the directory may not exist yet); a file system
     that reports no size at all (/proc, some network mounts) is not judged.
@@ -213,7 +241,7 @@ def check_disk(scenario: Scenario, directory: os.PathLike[str] | str) -> int:
     import shutil
     from pathlib import Path
 
-    need = disk_bytes(scenario)
+    need = disk_bytes(scenario) + metadata_bytes(scenario)
     where = Path(directory).absolute()
     while not where.exists() and where != where.parent:
         where = where.parent
@@ -221,8 +249,9 @@ def check_disk(scenario: Scenario, directory: os.PathLike[str] | str) -> int:
     free = usage.free
     if usage.total and need > free:
         raise BudgetError(
-            f"the run would write up to {format_bytes(need)} to {directory} (before "
-            f"compression), more than the {format_bytes(free)} free there: record fewer frames "
+            f"the run would write up to {format_bytes(need)} to {directory} (trajectory before "
+            f"compression, figures and metadata), more than the {format_bytes(free)} free "
+            "there: record fewer frames "
             f"(record.every, now {scenario.record.every:g} s), "
             + ("drop velocities (record.velocities: false), " if scenario.record.velocities else "")
             + ("drop forces (record.forces: false), " if scenario.record.forces else "")
@@ -298,6 +327,41 @@ def check(estimate: Estimate, limit: int | None, what: str = "the run") -> None:
         f"{estimate.advice}; or raise the limit with --memory-limit SIZE or "
         f"{MEMORY_LIMIT_ENV}=SIZE (e.g. 32G, or none)"
     )
+
+
+_LIMIT: ContextVar[int | None] = ContextVar("swarm_pymunk_memory_limit", default=None)
+"""The limit the command set for what it runs now (`limited`); None outside a command."""
+TPS_COPIES = 3
+"""Dense (m+3)² float64 matrices a TPS fit holds at its peak: the system, its LU factors and
+the solver's work copy (measured: 854 MiB peak for 5,940 constraints, 3 × 282 MiB)."""
+
+
+@contextmanager
+def limited(limit: int | None) -> Iterator[None]:
+    """Within the block, allocations checked at their site (`check_fit`) obey `limit`."""
+    token = _LIMIT.set(limit)
+    try:
+        yield
+    finally:
+        _LIMIT.reset(token)
+
+
+def tps_fit_bytes(n_points: int) -> int:
+    """Peak bytes of fitting a thin-plate spline through `n_points` constraints."""
+    return TPS_COPIES * 8 * (int(n_points) + 3) ** 2
+
+
+def check_fit(n_points: int, key: str = "shape") -> None:
+    """Raise BudgetError when a TPS fit of `n_points` would exceed the limit in force.
+
+    Checked where the fit's size is first known (the constraints are placed), before the
+    matrix is allocated: the run's estimate cannot count it before the outline is read.
+    """
+    estimate = Estimate(
+        {f"{key} fit ({n_points:,} constraints)": tps_fit_bytes(n_points)},
+        f"use a larger {key}.spacing (fewer boundary points)",
+    )
+    check(estimate, _LIMIT.get(), f"the fit of {key}")
 
 
 def video_frames(duration: float, fps: float, speed: float) -> float:

@@ -185,6 +185,11 @@ def simulate(
             (`out/trajectory.zarr`, memory bounded by one chunk; `Result.save(out)` then
             writes only the rest). Without it the frames are kept in memory.
     """
+    if not isinstance(scenario, Scenario):  # e.g. a path: the Python API checks its argument
+        raise TypeError(
+            f"simulate() expects a Scenario, got {type(scenario).__name__} {scenario!r:.80}: "
+            "use simulate(load_scenario(path))"
+        )
     wall0 = time.perf_counter()
     rng = np.random.default_rng(scenario.seed)
     setup = prepare(scenario, rng, shape_cache)
@@ -206,12 +211,12 @@ def _stream_recorder(scenario: Scenario, setup: Setup, out: Path) -> StreamRecor
     """A recorder streaming into `out/trajectory.zarr` (`out` begun as a run if it is not)."""
     import hashlib
 
-    from swarm_pymunk.input.scenario import dump_scenario
+    from swarm_pymunk.results.inputs import directory_scenario
     from swarm_pymunk.results.result import begin_run, is_begun
     from swarm_pymunk.results.store import STORE
     from swarm_pymunk.results.storeio import open_writer
 
-    sha = hashlib.sha256(dump_scenario(scenario).encode()).hexdigest()
+    sha = hashlib.sha256(directory_scenario(scenario)[0].encode()).hexdigest()
     if not is_begun(out, sha):
         begin_run(out, scenario)
     tracks, n = scenario_tracks(scenario), scenario.robots.count

@@ -316,6 +316,8 @@ class _Resolver:
         self.load = _Loader(spec.base, base_data)
         self.caught: dict[str, int] = {}
         self.skipped = 0
+        self.resolved = 0
+        self.shapes: Any = None  # a ShapeCache, made on the first run checked
 
     def __call__(self, swept: dict[str, Any], seed: int) -> RunSpec | None:
         """The run of these swept values and seed; None when skipped as invalid."""
@@ -329,10 +331,12 @@ class _Resolver:
             with warnings.catch_warnings(record=True) as got:
                 warnings.simplefilter("always")
                 scenario = self.load(overrides)
-            for w in got:
-                self.caught[str(w.message)] = self.caught.get(str(w.message), 0) + 1
+                self._preflight(scenario)
+            for message in dict.fromkeys(str(w.message) for w in got):  # once per run
+                self.caught[message] = self.caught.get(message, 0) + 1
         except ScenarioError as exc:
             return self._invalid(swept, overrides, seed, exc)
+        self.resolved += 1
         text = dump_scenario(scenario)
         video = self.spec.videos == "all"
         return RunSpec(
@@ -343,6 +347,15 @@ class _Resolver:
             version=self.version,
             memory=run_estimate(scenario, video=video).total,
         )
+
+    def _preflight(self, scenario: Scenario) -> None:
+        """The run's own pre-run checks (`run.setup.preflight`): an infeasible start is invalid."""
+        from swarm_pymunk.run.setup import preflight
+        from swarm_pymunk.shapes.build import ShapeCache
+
+        if self.shapes is None:
+            self.shapes = ShapeCache()
+        preflight(scenario, self.shapes)
 
     def _invalid(
         self, swept: dict[str, Any], overrides: dict[str, Any], seed: int, exc: ScenarioError
@@ -379,7 +392,9 @@ class _Resolver:
     def warn(self) -> None:
         """Each scenario warning once, with how many runs had it; skipped combinations."""
         for message, count in self.caught.items():
-            warnings.warn(f"{message} (in {count} of the runs)", SweepWarning, stacklevel=3)
+            runs = max(self.resolved, count)
+            where = "in every run" if count == runs else f"in {count} of the {runs} runs"
+            warnings.warn(f"{message} ({where})", SweepWarning, stacklevel=3)
         if self.skipped:
             warnings.warn(
                 f"{self.skipped} invalid parameter combinations skipped (invalid: skip)",
