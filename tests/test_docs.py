@@ -3,6 +3,7 @@ links and commands are true, and no user page speaks of issues."""
 
 from __future__ import annotations
 
+import importlib
 import os
 import re
 import shutil
@@ -139,3 +140,44 @@ def test_the_design_page_names_the_contract():
     names = [*FINAL_METRICS, *SERIES, *Scenario.model_fields, *commands]
     missing = [n for n in names if f"`{n}`" not in text]
     assert not missing, missing
+
+
+DOTTED = re.compile(r"\bswarm_pymunk(?:\.[A-Za-z_]\w*)+")
+NOT_CODE = {"swarm_pymunk.series"}  # the store's attribute naming its series columns
+
+
+def resolves(dotted: str) -> bool:
+    """`dotted` is a module of the package, or an attribute (at any depth) of one."""
+    parts = dotted.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        try:
+            for name in parts[i:]:
+                obj = getattr(obj, name)
+        except AttributeError:
+            return False
+        return True
+    return False
+
+
+def test_every_dotted_package_path_in_the_docs_exists():
+    """Every `swarm_pymunk.x.y` the README and the pages name imports, or is an attribute of
+    a module that does: a module renamed or moved without its pages fails here."""
+    named = {
+        m.group(0).rstrip(".")
+        for p in user_pages()
+        if p.name != "changelog.md"  # the changelog names what things were called before
+        for m in DOTTED.finditer(p.read_text())
+    }
+    assert len(named) >= 20, sorted(named)
+    missing = sorted(n for n in named - NOT_CODE if not resolves(n))
+    assert not missing, missing
+
+
+def test_the_path_check_finds_what_it_must():
+    assert resolves("swarm_pymunk.laws.autorange") and resolves("swarm_pymunk.run.sim.wire")
+    assert not resolves("swarm_pymunk.results.penetration")
+    assert not resolves("swarm_pymunk.laws.potentials.PairLaw")

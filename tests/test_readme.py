@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import re
 import shlex
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -141,17 +142,11 @@ def test_the_sweep_file_example_runs_shortened(tmp_path):
 
 @pytest.fixture
 def user_project(tmp_path: Path) -> Path:
-    """The Regression page's test module in a user's project with a ring scenario of their own."""
-    (tmp_path / "scenarios").mkdir()
-    ring = {
-        "name": "ring",
-        "duration": 20.0,
-        "physics": {"collisions": False},
-        "control": {"interactions": [{"kind": "repulsion", "range": 1.5}]},
-        "robots": {"count": 12, "radius": 0.3, "start": {"kind": "ring", "radius": 8}},
-        "shape": {"kind": "circle", "radius": 5},
-    }
-    (tmp_path / "scenarios" / "ring.yaml").write_text(yaml.safe_dump(ring))
+    """The Regression page's test module in a user's project holding the shipped scenario it
+    names (`scenarios/paper/fig1-superellipse.yaml`, copied as a user would)."""
+    (tmp_path / "scenarios" / "paper").mkdir(parents=True)
+    fig1 = "scenarios/paper/fig1-superellipse.yaml"
+    shutil.copy(ROOT / fig1, tmp_path / fig1)
     (tmp_path / "tests").mkdir()
     code = block("python", "# tests/test_my_formations.py", "docs/regression.md")
     (tmp_path / "tests" / "test_my_formations.py").write_text(textwrap.dedent(code))
@@ -170,7 +165,7 @@ def test_the_regression_plugin_example_in_a_users_project(user_project):
 
     first = pytest_("tests/test_my_formations.py")  # writes the missing golden, fails once
     assert first.returncode == 1 and "created" in first.stdout, first.stdout
-    golden = user_project / "tests" / "test_my_formations" / "test_ring_golden.yml"
+    golden = user_project / "tests" / "test_my_formations" / "test_superellipse_golden.yml"
     assert golden.is_file()
     second = pytest_("tests/test_my_formations.py")
     assert second.returncode == 0 and "3 passed" in second.stdout, second.stdout

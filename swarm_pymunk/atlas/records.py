@@ -79,7 +79,7 @@ class Pair:
 
 @dataclass(frozen=True, slots=True)
 class Grid:
-    """Stage 3: success rate over a × b (rates[j][i]: b level j, a level i)."""
+    """Stage 3: success rate over a × b (`rates[j][i]`: b level j, a level i)."""
 
     a: Factor
     b: Factor
