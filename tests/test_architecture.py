@@ -8,7 +8,7 @@
 * a record never imports its presentation: nothing under results/ reaches render/;
 * no private name (`_x`, a module or an attribute) is imported or reached across packages
   (each folder is a package: laws/ and robots/ are two);
-* only engine/ imports pymunk; only cli.py prints;
+* only engine/ imports pymunk; only the command (cli/) prints;
 * no function over 60 lines, class over 200 or module over 400 without a `# long: why`
   comment (beside the `def` / `class`, or on one of a module's first lines).
 
@@ -91,9 +91,7 @@ MAX_MODULE_LINES = 400
 MODULE_REASON_LINES = 5
 """A module's `# long:` reason stands on one of its first lines."""
 
-TEMPORARY_CYCLES: set[frozenset[str]] = {
-    frozenset({"cli.py", "input/docgen.py"}),  # docgen runs cli.main for the usage text
-}
+TEMPORARY_CYCLES: set[frozenset[str]] = set()
 """Import cycles (the modules of one strongly connected component) in folders other
 changes own."""
 
@@ -104,13 +102,9 @@ TEMPORARY_PRIVATE: set[str] = set()
 """'importer: swarm_pymunk.pkg.mod._name', in folders other changes own."""
 
 TEMPORARY_PRINTERS: set[str] = set()
-"""Library modules that still print (being moved into cli.py by another change)."""
+"""Library modules that still print (being moved into cli/ by another change)."""
 
-TEMPORARY_LONG: set[str] = {
-    "cli.py",
-    "input/scenario.py",
-    "schema/scenario.py",
-}
+TEMPORARY_LONG: set[str] = set()
 """Functions and classes (path::qualname) and modules (path) over the limits in files
 owned by other changes."""
 
@@ -562,9 +556,9 @@ def test_input_readers_import_their_library_only_inside_functions():
 
 
 def test_only_cli_prints():
-    found = printers(the_package()) - {"cli.py"}
+    found = {rel for rel in printers(the_package()) if not rel.startswith("cli/")}
     _against_allowlist(
-        {rel: rel for rel in found}, TEMPORARY_PRINTERS, "only cli.py prints", "TEMPORARY_PRINTERS"
+        {rel: rel for rel in found}, TEMPORARY_PRINTERS, "only cli/ prints", "TEMPORARY_PRINTERS"
     )
 
 

@@ -45,7 +45,7 @@ def star_arc_length_and_rho(r0=14.0, a=0.2, k=5):
 
 
 def test_star_gives_sensible_values():
-    length, rho = star_arc_length_and_rho()  # DESIGN.md: L = 107, ρ_min = 2.13
+    length, rho = star_arc_length_and_rho()  # R0 = 14, A = 0.2, k = 5: L = 107 m, ρ_min = 2.13 m
     report = assess(Star((0.0, 0.0), 14.0, 0.2, 5), delta=2.0, epsilon=10.0, n_robots=20)
     assert report.length == pytest.approx(length, rel=1e-3)
     assert report.rho_min == pytest.approx(rho, rel=0.02)

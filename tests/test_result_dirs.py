@@ -192,7 +192,7 @@ def test_a_changed_input_copy_is_refused(tmp_path):
 
 
 def test_a_sweep_onto_an_atlas_directory_is_refused(tmp_path):
-    from swarm_pymunk.results.resultdir import ATLAS_MARK
+    from swarm_pymunk.results.kinds import ATLAS_MARK
 
     out = tmp_path / "atlas"
     out.mkdir()

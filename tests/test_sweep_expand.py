@@ -16,8 +16,8 @@ import yaml
 import swarm_pymunk
 from swarm_pymunk.input.scenario import ScenarioError
 from swarm_pymunk.sweep import RunSpec, SweepError, SweepWarning, expand, load_sweep, run_id_of
-from swarm_pymunk.sweep.expand import parameter_values, sample_points
 from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample
+from swarm_pymunk.sweep.values import parameter_values, sample_points
 
 TINY = """\
 name: tiny

@@ -247,7 +247,7 @@ def _model_factor(scenario: Scenario) -> Factor:
         tuple(levels),
         base,
         names=tuple(names),
-        note="the drive between the controller's u and the body (DESIGN.md §6)",
+        note="the drive between the controller's u and the body",
     )
 
 

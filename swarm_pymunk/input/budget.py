@@ -42,14 +42,17 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Iterator
-from contextlib import contextmanager
-from contextvars import ContextVar
 from dataclasses import dataclass, field
 
 from swarm_pymunk.errors import InputError
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.schema.shapes import ImageShape, UnionShape
+from swarm_pymunk.shapes.fitlimit import (
+    MEMORY_LIMIT_ENV,
+    check_fit,
+    limited,
+    tps_fit_bytes,
+)
 
 __all__ = [
     "DEFAULT_LIMIT",
@@ -75,7 +78,6 @@ __all__ = [
     "video_frames",
 ]
 
-MEMORY_LIMIT_ENV = "SWARM_PYMUNK_MEMORY_LIMIT"
 DEFAULT_LIMIT = 4 * 2**30
 """Default limit, bytes (4 GiB; half the physical memory where that is less)."""
 PER_ROBOT = 4096
@@ -327,41 +329,6 @@ def check(estimate: Estimate, limit: int | None, what: str = "the run") -> None:
         f"{estimate.advice}; or raise the limit with --memory-limit SIZE or "
         f"{MEMORY_LIMIT_ENV}=SIZE (e.g. 32G, or none)"
     )
-
-
-_LIMIT: ContextVar[int | None] = ContextVar("swarm_pymunk_memory_limit", default=None)
-"""The limit the command set for what it runs now (`limited`); None outside a command."""
-TPS_COPIES = 3
-"""Dense (m+3)² float64 matrices a TPS fit holds at its peak: the system, its LU factors and
-the solver's work copy (measured: 854 MiB peak for 5,940 constraints, 3 × 282 MiB)."""
-
-
-@contextmanager
-def limited(limit: int | None) -> Iterator[None]:
-    """Within the block, allocations checked at their site (`check_fit`) obey `limit`."""
-    token = _LIMIT.set(limit)
-    try:
-        yield
-    finally:
-        _LIMIT.reset(token)
-
-
-def tps_fit_bytes(n_points: int) -> int:
-    """Peak bytes of fitting a thin-plate spline through `n_points` constraints."""
-    return TPS_COPIES * 8 * (int(n_points) + 3) ** 2
-
-
-def check_fit(n_points: int, key: str = "shape") -> None:
-    """Raise BudgetError when a TPS fit of `n_points` would exceed the limit in force.
-
-    Checked where the fit's size is first known (the constraints are placed), before the
-    matrix is allocated: the run's estimate cannot count it before the outline is read.
-    """
-    estimate = Estimate(
-        {f"{key} fit ({n_points:,} constraints)": tps_fit_bytes(n_points)},
-        f"use a larger {key}.spacing (fewer boundary points)",
-    )
-    check(estimate, _LIMIT.get(), f"the fit of {key}")
 
 
 def video_frames(duration: float, fps: float, speed: float) -> float:

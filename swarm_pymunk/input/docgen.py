@@ -101,9 +101,3 @@ def scenario_reference() -> str:
     out = [HEADER]
     _section(Scenario, "", out, set())
     return "\n".join(out).rstrip() + "\n"
-
-
-if __name__ == "__main__":  # python -m swarm_pymunk.input.docgen, as before: the command prints
-    from swarm_pymunk.cli import main
-
-    raise SystemExit(main(["schema", "--markdown"]))

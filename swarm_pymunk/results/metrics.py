@@ -1,4 +1,4 @@
-"""Diagnostics of a formation, as pure functions over arrays (names of DESIGN.md §4).
+"""Diagnostics of a formation, as pure functions over arrays (names of docs/design.md).
 
 Positions (N, 2) in metres; per-frame series are (T,) arrays. `frame_series` gives one
 recorded frame's values of SERIES, `final_metrics` the run's final scalars.
@@ -44,7 +44,7 @@ FINAL_METRICS = (
     "max_penetration",
     "wall_time",
 )
-"""Final metrics of DESIGN.md §4, in table order."""
+"""Final metrics of docs/design.md, in table order."""
 
 HEADLINE_METRICS = (
     "boundary_error_max",
@@ -280,7 +280,7 @@ def final_metrics(
     tally: Tally,
     contacts: Mapping[str, int],
 ) -> dict[str, Any]:
-    """The final metrics of DESIGN.md §4 (and a few more), JSON-ready; `wall_time` aside.
+    """The final metrics of docs/design.md (and a few more), JSON-ready; `wall_time` aside.
 
     Args:
         times: (T,) frame times, s.

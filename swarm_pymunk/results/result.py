@@ -1,4 +1,4 @@
-"""A run's output and its result directory (DESIGN.md §4).
+"""A run's output and its result directory (docs/design.md).
 
 Directory layout: `scenario.yaml` (fully resolved), `manifest.json`, `metrics.json`,
 `events.json`, `trajectory.zarr` (the recorded arrays: `times`, `positions`, `velocities`,
@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from swarm_pymunk.errors import ResultDirError
-from swarm_pymunk.results import resultdir
+from swarm_pymunk.results import dirlock, resultdir
 from swarm_pymunk.results.storeio import load_killed, load_stored, store_records, write_store
 from swarm_pymunk.results.storeread import frame_blocks
 from swarm_pymunk.schema.scenario import Scenario
@@ -67,7 +67,7 @@ class Result:
         alive: (T, N) bool: robot still in the world.
         edges: (E, 2) int64: the static proximity graph G_d (start-order indices); may be empty.
         series: per-frame metrics, name -> (T,) float64.
-        metrics: final scalar metrics (names of DESIGN.md §4), JSON-serialisable.
+        metrics: final scalar metrics (names of docs/design.md), JSON-serialisable.
         status: 'completed', 'interrupted' or 'failed'.
         reason: why the run failed or was interrupted, else ''.
         events: log of what happened (time, kind and details), JSON-serialisable dicts.
@@ -325,7 +325,7 @@ def discard_run(directory: str | os.PathLike[str], created: Path | None) -> None
     """Remove what `mark_running` wrote (and the directories the run created, if any)."""
     import shutil
 
-    resultdir.release(Path(directory))
+    dirlock.release(Path(directory))
     if created is not None:
         shutil.rmtree(created, ignore_errors=True)
         return

@@ -14,7 +14,6 @@ swarm_pymunk manifest is not ours to write into.
 
 from __future__ import annotations
 
-import fcntl
 import hashlib
 import json
 import os
@@ -26,6 +25,14 @@ from typing import IO, Any
 
 from swarm_pymunk.errors import ResultDirError, ScenarioWarning
 from swarm_pymunk.input.files import InputFileError, read_regular, regular_file_problem
+from swarm_pymunk.results.dirlock import lock, release
+from swarm_pymunk.results.kinds import (
+    MANIFEST,
+    MAX_JSON_BYTES,
+    claim_kind,
+    directory_kind,
+    is_ours,
+)
 from swarm_pymunk.schema.scenario import Scenario
 
 __all__ = [
@@ -45,9 +52,6 @@ __all__ = [
     "write_manifest",
 ]
 
-MANIFEST = "manifest.json"
-MAX_JSON_BYTES = 1 << 30
-"""Largest JSON file of a result directory read (manifest, metrics, events), bytes."""
 DATA_FILES = ("scenario.yaml", "metrics.json", "events.json")
 """The plain files `Result.save` writes and `Result.load` reads (checked against the manifest)."""
 STORE = "trajectory.zarr"
@@ -68,7 +72,6 @@ OUTPUT_FILES = (
 )
 """Every file a run may write besides the manifest (0.1 manifests list none: these are ours)."""
 
-_STATUSES = ("running", "completed", "interrupted", "failed")
 _SAFE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,200}")
 _CHUNK = 1 << 20
 
@@ -238,12 +241,6 @@ def _ours(manifest: dict[str, Any] | None) -> list[str]:
     return [n for n in dict.fromkeys(map(str, names)) if _SAFE_NAME.fullmatch(n)]
 
 
-def _is_ours(manifest: Any) -> bool:
-    return isinstance(manifest, dict) and (
-        manifest.get("package") == "swarm_pymunk" or manifest.get("status") in _STATUSES
-    )
-
-
 def claim(directory: Path) -> Path | None:
     """Make `directory` ready for a new run; return the topmost directory created, if any.
 
@@ -285,7 +282,7 @@ def _clear(directory: Path) -> None:
         manifest = json.loads(read_regular(directory / MANIFEST, MAX_JSON_BYTES))
     except (InputFileError, UnicodeDecodeError, json.JSONDecodeError):
         manifest = None
-    if not _is_ours(manifest):
+    if not is_ours(manifest):
         raise ResultDirError(
             directory,
             f"is not empty and not a result directory (no swarm_pymunk {MANIFEST}): "
@@ -303,49 +300,6 @@ def _clear(directory: Path) -> None:
             if path.is_file() or path.is_symlink():
                 path.unlink()
     _partial(directory / MANIFEST).unlink(missing_ok=True)
-
-
-_HELD: dict[str, int] = {}
-"""Result directories this process is writing a run into: resolved path -> locked fd."""
-
-
-def lock(directory: Path) -> None:
-    """Hold an exclusive `flock` on `directory` for the run this process writes into it.
-
-    A second process claiming the directory meanwhile is refused instead of replacing a
-    live run's files; the lock goes with `release`, or with the process (a kill included).
-    Where the file system cannot lock a directory, runs go unlocked, as before.
-
-    Raises:
-        ResultDirError: another live process holds the lock.
-    """
-    key = str(directory.resolve())
-    if key in _HELD:
-        return
-    try:
-        fd = os.open(directory, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        os.close(fd)
-        raise ResultDirError(
-            directory,
-            "another run is writing into it (or rendering it): choose another --out, "
-            "or wait for it to end",
-        ) from None
-    except OSError:  # no locks on this file system
-        os.close(fd)
-        return
-    _HELD[key] = fd
-
-
-def release(directory: Path) -> None:
-    """Drop this process's lock on `directory` (no-op when it holds none)."""
-    fd = _HELD.pop(str(Path(directory).resolve()), None)
-    if fd is not None:
-        os.close(fd)
 
 
 def add_files(directory: Path, paths: Iterable[Path], drawn: str | None = None) -> None:
@@ -368,7 +322,7 @@ def add_files(directory: Path, paths: Iterable[Path], drawn: str | None = None) 
         manifest = read_manifest(directory)
     except ResultDirError:
         return
-    if not _is_ours(manifest) or not isinstance(manifest.get("files"), dict):
+    if not is_ours(manifest) or not isinstance(manifest.get("files"), dict):
         return
     now = drawn_from(manifest)
     if drawn is not None and drawn != now:
@@ -395,54 +349,6 @@ def drawn_from(manifest: dict[str, Any]) -> str:
     files = manifest.get("files") if isinstance(manifest.get("files"), dict) else {}
     parts = [json.dumps(files.get(n), sort_keys=True) for n in ("scenario.yaml", LEDGER, *LEGACY)]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
-
-
-ATLAS_MARK = ".swarm-pymunk-atlas"
-"""The empty file that marks an atlas's directory from its start (`claim_kind`)."""
-KINDS = ("run", "sweep", "atlas")
-"""The kinds of output directory the commands write: a result directory, a sweep's, an atlas's."""
-
-
-def directory_kind(directory: Path) -> str | None:
-    """What `directory` holds: 'run', 'sweep', 'atlas', 'empty', 'other', or None (missing).
-
-    A run's has a swarm_pymunk manifest; an atlas's its mark (ATLAS_MARK, written before
-    its first run) or its page; a sweep's its store (`results.sqlite`) or `sweep.yaml`.
-    """
-    if not directory.is_dir():
-        return None
-    names = {p.name for p in directory.iterdir()}
-    if not names:
-        return "empty"
-    if MANIFEST in names:
-        try:
-            if _is_ours(json.loads(read_regular(directory / MANIFEST, MAX_JSON_BYTES))):
-                return "run"
-        except (InputFileError, UnicodeDecodeError, json.JSONDecodeError):
-            return "other"
-    if names & {ATLAS_MARK, "atlas.html", "atlas.png"}:
-        return "atlas"
-    if names & {"results.sqlite", "sweep.yaml"}:
-        return "sweep"
-    return "other"
-
-
-def claim_kind(directory: Path, kind: str, flag: str = "--out") -> None:
-    """Refuse to write output of `kind` into a directory holding another kind's.
-
-    Raises:
-        ResultDirError: `directory` holds a run, a sweep or an atlas, and `kind` is another.
-    """
-    found = directory_kind(directory)
-    if found in KINDS and found != kind:
-        article = "an" if found == "atlas" else "a"
-        raise ResultDirError(
-            directory,
-            f"holds {article} {found} (not {'an' if kind == 'atlas' else 'a'} {kind}): "
-            f"choose another {flag}",
-        )
-    if kind == "atlas" and directory.is_dir():
-        (directory / ATLAS_MARK).touch()
 
 
 def json_default(o: Any) -> Any:

@@ -1,4 +1,4 @@
-"""The scenario file, block by block (DESIGN.md §4). Units: m, s, kg, N.
+"""The scenario file, block by block (docs/design.md, the contract of names). Units: m, s, kg, N.
 
 Every block is a frozen pydantic model that rejects unknown keys; defaults are written
 out in each result's resolved `scenario.yaml`.
@@ -223,7 +223,7 @@ class Scenario(Model):
     @field_validator("arena", mode="before")
     @classmethod
     def _arena_none(cls, value: object) -> object:
-        return None if value == "none" else value  # DESIGN.md spells "no arena" as `none`
+        return None if value == "none" else value  # "no arena" is spelt `none`
 
     @property
     def control_period(self) -> float:

@@ -1,4 +1,4 @@
-"""Scenario blocks describing target shapes (`shape:` and `schedule[].shape`), DESIGN.md §4."""
+"""Scenario blocks describing target shapes (`shape:` and `schedule[].shape`) (docs/design.md)."""
 
 from __future__ import annotations
 

@@ -211,7 +211,7 @@ def _fit(
     )
     points = np.concatenate([cons.points, frame])
     values = np.concatenate([cons.values, distance_to_outline(frame, contours)])
-    from swarm_pymunk.input.budget import check_fit
+    from swarm_pymunk.shapes.fitlimit import check_fit
 
     check_fit(len(points))  # the dense solve, against the command's memory limit
     try:

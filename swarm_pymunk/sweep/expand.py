@@ -13,15 +13,14 @@ import warnings
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
 from swarm_pymunk.errors import did_you_mean
 from swarm_pymunk.input.budget import run_estimate
 from swarm_pymunk.input.scenario import ScenarioError, dump_scenario, load_scenario
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.schema.walk import alternatives, dict_values, list_items, models_in
 from swarm_pymunk.sweep.load import load_sweep
-from swarm_pymunk.sweep.spec import Linspace, Logspace, Sample, SweepSpec
+from swarm_pymunk.sweep.spec import Linspace, Logspace, SweepSpec
+from swarm_pymunk.sweep.values import clean_float, parameter_values, sample_points
 
 __all__ = [
     "SUBSTEPS_KEY",
@@ -85,54 +84,6 @@ def run_id_of(scenario_yaml: str, version: str | None = None) -> str:
 
 
 # ---------------------------------------------------------------- values
-
-
-def _clean(x: float) -> float:
-    """Round away float noise (0.30000000000000004 -> 0.3): 12 significant digits."""
-    return float(f"{x:.12g}")
-
-
-def parameter_values(values: list[Any] | Linspace | Logspace) -> list[Any]:
-    """The concrete values of one gridded key.
-
-    linspace and logspace follow numpy (logspace is in decades: 10**a .. 10**b). A linspace
-    between integers whose points are all integers yields ints (`[2, 8, 4]` -> 2, 4, 6, 8).
-    """
-    if isinstance(values, Linspace):
-        a, b, n = values.linspace
-        pts = [_clean(v) for v in np.linspace(a, b, n)]
-        if float(a).is_integer() and float(b).is_integer() and all(p.is_integer() for p in pts):
-            return [int(p) for p in pts]
-        return pts
-    if isinstance(values, Logspace):
-        a, b, n = values.logspace
-        return [_clean(v) for v in np.logspace(a, b, n)]
-    return list(values)
-
-
-def sample_points(sample: Sample) -> list[dict[str, float]]:
-    """`sample.n` points in `sample.ranges`, reproducible from `sample.seed`.
-
-    latin: for each key independently, the unit interval is cut into n strata and each
-    stratum holds exactly one point (a random permutation pairs the strata across keys).
-    """
-    rng = np.random.default_rng(sample.seed)
-    n = sample.n
-    columns: dict[str, np.ndarray] = {}
-    for key, (lo, hi) in sample.ranges.items():
-        if sample.method == "latin":
-            u = (rng.permutation(n) + rng.random(n)) / n
-        else:
-            u = rng.random(n)
-        if key in sample.log:
-            a, b = np.log10(lo), np.log10(hi)
-            columns[key] = 10.0 ** (a + u * (b - a))
-        else:
-            columns[key] = lo + u * (hi - lo)
-    return [{k: _clean(float(c[i])) for k, c in columns.items()} for i in range(n)]
-
-
-# ---------------------------------------------------------------- keys
 
 
 def check_key(key: str, base: dict[str, Any]) -> None:
@@ -326,7 +277,7 @@ class _Resolver:
         overrides["seed"] = seed
         if SUBSTEPS_KEY in swept:
             dt = overrides.get("physics.dt", self.base_data["physics"]["dt"])
-            overrides["control.period"] = _clean(swept[SUBSTEPS_KEY] * float(dt))
+            overrides["control.period"] = clean_float(swept[SUBSTEPS_KEY] * float(dt))
         try:
             with warnings.catch_warnings(record=True) as got:
                 warnings.simplefilter("always")
