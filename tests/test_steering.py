@@ -74,11 +74,15 @@ def by_hand(gain, direction, band, reach, q, v, pull, previous, centre, radius):
     return -gain * sigma * w * v[1], gain * sigma * w * v[0], sigma
 
 
-@pytest.mark.parametrize("direction", ["ccw", "cw", "local"])
-def test_the_term_against_a_hand_computation_on_random_inputs(direction):
-    steer = {"gain": 1.7, "direction": direction, "hysteresis": 0.2}
+@pytest.mark.parametrize(
+    "direction, reach", [("ccw", None), ("cw", None), ("local", None), ("local", 4.0)]
+)
+def test_the_term_against_a_hand_computation_on_random_inputs(direction, reach):
+    """reach: the steering's own range (`steer.range`; None: the interaction's, 1.5 m)."""
+    steer = {"gain": 1.7, "direction": direction, "hysteresis": 0.2, "range": reach}
     sc = scenario(obstacles=[CIRCLE], arena=None, steer=steer)
     p = st.SteerParams.from_spec(sc.control.obstacle)
+    assert p.range == (reach or 1.5)
     surfaces = Surfaces.from_scenario(sc.obstacles, sc.arena)
     q, v, pull, previous = random_state(400, seed=1)
     q = q[np.hypot(q[:, 0] - 3, q[:, 1] - 2) > 1e-3]
@@ -89,7 +93,7 @@ def test_the_term_against_a_hand_computation_on_random_inputs(direction):
         force = st.turn(term.rate, v[:n])
         for i in range(n):
             fx, fy, sigma = by_hand(
-                1.7, p.direction, 0.2, 1.5, q[i], v[i], pull[i], previous[i], (3, 2), 1.5
+                1.7, p.direction, 0.2, p.range, q[i], v[i], pull[i], previous[i], (3, 2), 1.5
             )
             assert force[i] == pytest.approx([fx, fy], rel=1e-12, abs=1e-14)
             assert term.sigma[i] == sigma
@@ -133,8 +137,9 @@ def test_the_assembled_u_changes_by_a_force_across_each_velocity():
     assert np.all(np.abs(power) <= 4e-16 * scale)
 
 
-def energy_run(dt, gain):
-    """20 ideal robots crossing a field of discs with the term on (no contacts, smooth push)."""
+def energy_run(dt, gain, reach=None):
+    """20 ideal robots crossing a field of discs with the term on (no contacts, smooth push);
+    reach: the steering's own range, m (None: the interaction's, 2 m)."""
     discs = [{"kind": "circle", "center": c, "radius": 0.8} for c in ([5, 0], [0, 5], [-5, 0])]
     sc = load_scenario(
         {
@@ -147,7 +152,7 @@ def energy_run(dt, gain):
                 "damping": 2.0,
                 "interactions": [
                     {"kind": "repulsion", "range": 1.0, "cutoff": "smooth"},
-                    {"kind": "obstacle", "range": 2.0, "steer": {"gain": gain}},
+                    {"kind": "obstacle", "range": 2.0, "steer": {"gain": gain, "range": reach}},
                 ],
             },
         }
@@ -155,8 +160,11 @@ def energy_run(dt, gain):
     return simulate(sc)
 
 
-def test_energy_is_non_increasing_with_the_term_on_within_integration_error():
-    coarse, fine, off = energy_run(0.01, 4.0), energy_run(0.0025, 4.0), energy_run(0.01, 0.0)
+@pytest.mark.parametrize("reach", [None, 5.0])
+def test_energy_is_non_increasing_with_the_term_on_within_integration_error(reach):
+    """With the steering's own range (5 m, beyond the push's 2 m) as with the default."""
+    coarse, fine = energy_run(0.01, 4.0, reach), energy_run(0.0025, 4.0, reach)
+    off = energy_run(0.01, 0.0)
     assert coarse.metrics["contacts"] == 0
     # the term acts: the trajectories differ from those without it
     assert np.abs(coarse.positions - off.positions).max() > 0.1
@@ -169,15 +177,17 @@ def test_energy_is_non_increasing_with_the_term_on_within_integration_error():
     assert rise_fine <= rise_coarse / 3.5
 
 
-def test_locality_nothing_beyond_the_range_changes_a_bit():
+@pytest.mark.parametrize("steer_range", [None, 3.0])
+def test_locality_nothing_beyond_the_range_changes_a_bit(steer_range):
+    """The range is the steering's own (`steer.range`) when set, else the interaction's."""
     sc = scenario()
     surfaces = Surfaces.from_scenario(sc.obstacles, sc.arena)
     extra = scenario(obstacles=[*OBSTACLES, {"kind": "circle", "center": [0, 0], "radius": 0.5}])
     more = Surfaces.from_scenario(extra.obstacles, extra.arena)
     q, v, pull, previous = random_state(3000, seed=5)
-    reach = np.hypot(*q.T) - 0.5 < 1.5  # the new disc is within range of these robots
+    reach = np.hypot(*q.T) - 0.5 < (steer_range or 1.5)  # the new disc is within range
     assert 100 < reach.sum() < len(q) - 100
-    p = params({"gain": 2.0})
+    p = params({"gain": 2.0, "range": steer_range})
     for impl in (st, sk):
         base = impl.steer_term(p, surfaces, q, pull, previous)
         extra = impl.steer_term(p, more, q, pull, previous)
@@ -232,6 +242,9 @@ BAD = {
     "unknown-direction": ("control.interactions.1.steer={direction: left}", "direction", "left"),
     "hysteresis": ("control.interactions.1.steer={hysteresis: 1.5}", "hysteresis", "1.5"),
     "not-obstacle": ("control.interactions.0.steer={gain: 1.0}", "interactions.0.steer", "steer"),
+    "negative-range": ("control.interactions.1.steer={range: -2.0}", "steer.range", "-2"),
+    "zero-range": ("control.interactions.1.steer={range: 0}", "steer.range", "0"),
+    "text-range": ("control.interactions.1.steer={range: far}", "steer.range", "far"),
 }
 
 
@@ -326,3 +339,22 @@ def test_diffdrive_steering_turns_the_offset_points_velocity(monkeypatch):
         assert np.all(
             np.abs(np.einsum("ij,ij->i", f, v)) <= 1e-15 * np.hypot(*f.T) * np.hypot(*v.T)
         )
+
+
+def test_the_compiled_stage_packs_the_static_surfaces_once(monkeypatch):
+    """The run's steering stage packs its surfaces when built, not at every tick, and the
+    term it gives is the one `steering_kernels.steer_term` gives on the unpacked surfaces."""
+    from swarm_pymunk.laws import obstacle_kernels
+
+    surfaces = Surfaces.from_scenario(scenario().obstacles, scenario().arena)
+    p = params({"gain": 1.5, "range": 2.5})
+    calls, pack = [], obstacle_kernels.pack
+    monkeypatch.setattr(obstacle_kernels, "pack", lambda s: calls.append(1) or pack(s))
+    stage = sf.Steering(p, surfaces, compiled=True)
+    q, v, pull, _ = random_state(2000, seed=10)
+    for _ in range(5):
+        force = stage.force(q, v, pull)
+    assert len(calls) == 1
+    term = sk.steer_term(p, surfaces, q, pull, np.asarray(stage.sigma))
+    assert np.array_equal(force, st.turn(term.rate, v))
+    assert np.count_nonzero(term.rate) > 200

@@ -59,7 +59,8 @@ class SteerParams(NamedTuple):
         gain: ≥ 0; the turning rate at a surface, 1/s (`velocity`), or a number (`pull`).
         direction: +1 ccw, −1 cw, 0 local (`DIRECTIONS`).
         hysteresis: the band of z a `local` choice survives, in [0, 1] (1: it never flips).
-        range: the obstacle interaction's range, m: w = 0 from there on.
+        range: the steering's sensing range, m (`steer.range`, default the obstacle
+            interaction's): w = 0 from there on.
         scale: 0 velocity, `PULL` pull.
     """
 
@@ -77,7 +78,7 @@ class SteerParams(NamedTuple):
             gain=float(steer.gain),
             direction=DIRECTIONS[steer.direction],
             hysteresis=float(steer.hysteresis),
-            range=float(spec.range),
+            range=float(spec.range if steer.range is None else steer.range),
             scale=PULL if steer.scale == "pull" else 0,
         )
 

@@ -7,6 +7,8 @@ turning direction σ and the sensing delay line).
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from swarm_pymunk.laws import steering, steering_kernels
@@ -35,7 +37,11 @@ class Steering:
     def __init__(self, params: SteerParams, surfaces: Surfaces, compiled: bool, delay: int = 0):
         self.params = params
         self.surfaces = surfaces
-        self._term = steering_kernels.steer_term if compiled else steering.steer_term
+        if compiled:  # the static surfaces packed once per run
+            prepared = steering_kernels.prepare(surfaces)
+            self._term = partial(steering_kernels.packed_steer_term, prepared=prepared)
+        else:
+            self._term = partial(steering.steer_term, surfaces=surfaces)
         self.sigma: np.ndarray | None = None
         self.delay = DelayLine(delay)
 
@@ -50,7 +56,7 @@ class Steering:
         """
         if self.sigma is None or len(self.sigma) != len(q):
             self.sigma = np.zeros(len(q), dtype=np.int8)
-        term = self._term(self.params, self.surfaces, q, pull, self.sigma)
+        term = self._term(self.params, q=q, pull=pull, previous=self.sigma)
         self.sigma = term.sigma
         rate = self.delay.push(term.rate)
         v = np.asarray(v, dtype=float)

@@ -1,21 +1,41 @@
 """Compiled (numba) twin of `swarm_pymunk.laws.steering`: one pass over robots.
 
-The distances come from the compiled obstacle query (`obstacle_kernels.signed_distances`,
+The distances come from the compiled obstacle query (`obstacle_kernels.surface_distances`,
 surfaces whose bounding circle is `range` or more away left at inf); the nearest surface,
-the `local` choice and the rate are computed per robot. Equal to the numpy reference up to
+the `local` choice and the rate are computed per robot. The surfaces are static: `prepare`
+packs them once per run (`steering_forces.Steering` does). Equal to the numpy reference up to
 rounding (tested to 1e-12; σ identical).
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
 from swarm_pymunk.laws import obstacle_kernels
+from swarm_pymunk.laws.obstacle_kernels import PackedSurfaces
 from swarm_pymunk.laws.obstacles import Surfaces
 from swarm_pymunk.laws.steering import LOCAL, SteerParams, SteerTerm
+
+
+class Prepared(NamedTuple):
+    """The static surfaces as the steering kernels read them (`prepare`, once per run).
+
+    Attributes:
+        packed: the obstacle query's arrays (`obstacle_kernels.pack`).
+        count: K, the number of surfaces.
+    """
+
+    packed: PackedSurfaces
+    count: int
+
+
+def prepare(surfaces: Surfaces) -> Prepared:
+    """Pack `surfaces` for `packed_steer_term`."""
+    return Prepared(obstacle_kernels.pack(surfaces), surfaces.count)
 
 
 @njit(cache=True)
@@ -55,17 +75,33 @@ def steer_term(
     previous: np.ndarray,
 ) -> SteerTerm:
     """Compiled `steering.steer_term` (the same term; equal up to rounding)."""
+    return packed_steer_term(params, prepare(surfaces), q, pull, previous)
+
+
+def packed_steer_term(
+    params: SteerParams,
+    prepared: Prepared,
+    q: np.ndarray,
+    pull: np.ndarray,
+    previous: np.ndarray,
+) -> SteerTerm:
+    """`steer_term` on surfaces prepared beforehand (`prepare`), for robots at q (N, 2)."""
     n = len(q)
     rate, sigma = np.zeros(n), np.zeros(n, dtype=np.int8)
-    if surfaces.count == 0:
+    if prepared.count == 0:
         return SteerTerm(rate, sigma)
-    d, normal = obstacle_kernels.signed_distances(surfaces, q, params.range)
+    q = np.ascontiguousarray(q, dtype=np.float64)
+    d = np.empty((n, prepared.count))
+    normal = np.zeros((n, prepared.count, 2))
+    obstacle_kernels.surface_distances(q, prepared.packed, float(params.range), d, normal)
+    pull = np.ascontiguousarray(pull, dtype=np.float64)
+    previous = np.ascontiguousarray(previous, dtype=np.int8)
     direction = LOCAL if params.direction == LOCAL else int(params.direction)
     _rates(
         d,
         normal,
-        np.ascontiguousarray(pull, dtype=np.float64),
-        np.ascontiguousarray(previous, dtype=np.int8),
+        pull,
+        previous,
         float(params.gain),
         direction,
         float(params.hysteresis),

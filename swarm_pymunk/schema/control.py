@@ -143,6 +143,11 @@ class Steer(Model):
         description="local: a robot's side z = pull x (to the surface), in [-1, 1], must pass "
         "-hysteresis before its direction flips; in [0, 1] (1: never, while it senses a surface).",
     )
+    range: Length | None = Field(
+        None,
+        description="m: the steering senses surfaces this near (centre to surface; w = 1 to "
+        "half of it, 0 from it on), > 0; default the interaction's range.",
+    )
 
 
 class ObstacleRepulsion(Model):
