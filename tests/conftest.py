@@ -75,9 +75,9 @@ SCENARIO_FILES: dict[str, float | None] = {
     "physics/passage.yaml": None,  # 150 s
     "physics/traction.yaml": None,  # 80 s
     "physics/wall.yaml": None,  # 200 s; converged at 166 s
-    "physics/wall-in-the-way.yaml": None,  # 200 s; 4 of 12 on ∂S (the lee holds the rest)
+    "physics/wall-in-the-way.yaml": None,  # 200 s; 12 of 12 on ∂S, converged at 129.4 s
     "physics/doorway.yaml": None,  # 200 s; converged at 137.5 s
-    "physics/u-trap.yaml": None,  # 200 s; 6 of 12 on ∂S (the U holds the rest)
+    "physics/u-trap.yaml": None,  # 200 s; 8 of 12 on ∂S (the U holds the rest)
     # general shapes: the thin-plate-spline fit costs more than the run; keep runs short
     "paper/fig3-letter-P.yaml": 10.0,  # of 30 s
     "paper/fig6-LUIZ.yaml": 10.0,  # of 40 s

@@ -10,6 +10,9 @@
 # steering turns robots that meet the wall beside the door away from it (they cannot sense
 # it 1.5 m away; the pull slants along the wall towards it as in a wall's lee), but where
 # the push balances the pull its turn is as small as the net force, and they slide back.
+# It senses the wall 1.5 m away (the interaction's range): sensing it 8 m away, as
+# wall-in-the-way does, turns robots along the wall before they find the door (8 of 12
+# point robots on ∂S at 200 s, 4 of 12 diff-drive).
 # Without steering: --set control.interactions.1.steer=null.
 name: doorway
 seed: 3

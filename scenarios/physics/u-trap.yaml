@@ -2,12 +2,15 @@
 # A U-shaped trap open away from the shape: 12 robots (r = 0.3 m) in a column at x = -16 m,
 # y from -9 to 9; a U (its bottom the 10 m wall x = -6, |y| <= 5, its arms 5 m long towards
 # the robots) between them and the circle (radius 10, centre (12, 0)); repulsion within 2 m,
-# the obstacle interaction within 1.5 m with its steering on. Effect shown: a deep trap
-# holds robots. The six robots that start within the U's mouth walk into it and stay, with
-# or without the steering (they meet its bottom with less energy than the barrier at the
-# arms' ends: no force that does no work lifts them out). Of the six outside it, the law
-# alone brings 4 round the arms (4 of 12 on ∂S at 200 s, 33 %), the steering all 6 (6 of
-# 12, 50 %, half of the swarm by 91.2 s); diff-drive robots: 4 of 12 with or without.
+# the obstacle interaction within 1.5 m with its steering on, sensing 8 m away. Effect
+# shown: a deep trap holds robots. With the steering four robots still end inside the U
+# (point: the two nearest the centre line and the two that start just outside its mouth;
+# diff-drive: the four outermost, drawn in round the arms' ends): once a robot meets the
+# bottom with less energy than the barrier at the arms' ends no force that does no work
+# lifts it out.
+# On ∂S at 200 s: point robots 8 of 12 with the steering (half of the swarm by 116.6 s),
+# 4 of 12 without; diff-drive 8 of 12 with (half by 135.5 s; 2 contacts), 4 of 12 without. Sensing
+# only 1.5 m away (range: null): 6 of 12 (point), 4 of 12 (diff-drive).
 # Without steering: --set control.interactions.1.steer=null.
 name: u-trap
 seed: 3
@@ -17,7 +20,7 @@ control:
     - {kind: repulsion, range: 2.0, exponent: 4, cutoff: smooth}
     - kind: obstacle
       range: 1.5
-      steer: {gain: 1.0, scale: pull, direction: local}   # null: the law alone
+      steer: {gain: 1.0, scale: pull, direction: local, range: 8.0}   # null: the law alone
 robots:
   count: 12
   radius: 0.3

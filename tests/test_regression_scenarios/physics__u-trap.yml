@@ -9,38 +9,38 @@ status: completed
 robots: 12
 removed: []
 metrics:
-  boundary_error_max: 9.076226387
-  boundary_error_mean: 4.4847342
+  boundary_error_max: 8.984554232
+  boundary_error_mean: 2.979529832
   contacts: 0
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
   converged_time: null
-  coverage: 0.2537515071
+  coverage: 0.3341366593
   edges_kept: null
-  energy_final: 502.9805222
-  energy_increase_max: 0.03715351891
+  energy_final: 331.4920863
+  energy_increase_max: 0.02550576305
   exploration_kicks: 0
   final_time: 200.0
   max_edge_length: null
   max_penetration: 0.0
-  min_separation: 0.6804097957
+  min_separation: 0.6013629989
   n_alive: 12
   obstacle_clips: 0
-  on_boundary_fraction: 0.5
-  phi_S: 482.7439648
+  on_boundary_fraction: 0.6666666667
+  phi_S: 319.6019797
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.3278766467
+  spacing_cv: 0.2480191833
 positions:
-- [3.399275, -5.101718]
-- [2.087583, -1.320602]
-- [2.552902, -3.279075]
-- [-6.901188, -2.578277]
-- [-6.877931, -1.482382]
-- [-6.889503, -0.50059]
-- [-6.889503, 0.50059]
-- [-6.877931, 1.482382]
-- [-6.901188, 2.578277]
-- [2.552902, 3.279075]
-- [2.087583, 1.320602]
-- [3.399275, 5.101718]
+- [2.050126, -1.0]
+- [2.448121, -2.96]
+- [-6.884567, -0.55171]
+- [4.9468, -7.088891]
+- [3.610003, -5.441319]
+- [-6.904881, -1.737457]
+- [-6.904881, 1.737457]
+- [3.610003, 5.441319]
+- [4.9468, 7.088891]
+- [-6.884567, 0.55171]
+- [2.448121, 2.96]
+- [2.050126, 1.0]

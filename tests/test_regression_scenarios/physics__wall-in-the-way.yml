@@ -9,38 +9,38 @@ status: completed
 robots: 12
 removed: []
 metrics:
-  boundary_error_max: 9.1857834
-  boundary_error_mean: 6.002116447
+  boundary_error_max: 0.001705487875
+  boundary_error_mean: 0.001108997871
   contacts: 0
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
-  converged_time: null
-  coverage: 0.228811313
+  converged_time: 129.4
+  coverage: 0.4275705976
   edges_kept: null
-  energy_final: 679.3033376
-  energy_increase_max: 0.04474349252
+  energy_final: 0.002816353149
+  energy_increase_max: 0.0
   exploration_kicks: 0
   final_time: 200.0
   max_edge_length: null
   max_penetration: 0.0
-  min_separation: 0.7233261807
+  min_separation: 0.6370385199
   n_alive: 12
   obstacle_clips: 0
-  on_boundary_fraction: 0.3333333333
-  phi_S: 648.5639439
+  on_boundary_fraction: 1.0
+  phi_S: 1.799865843e-05
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.4021997309
+  spacing_cv: 0.006819146637
 positions:
-- [3.026341, -4.412872]
-- [2.313953, -2.48606]
-- [-6.895639, -3.324019]
-- [-6.877845, -2.299555]
-- [-6.871433, -1.348723]
-- [-6.884425, -0.45731]
-- [-6.884425, 0.45731]
-- [-6.871433, 1.348723]
-- [-6.877845, 2.299555]
-- [-6.895639, 3.324019]
-- [2.313953, 2.48606]
-- [3.026341, 4.412872]
+- [3.168412, -4.693677]
+- [2.424021, -2.886609]
+- [2.045835, -0.974014]
+- [7.299429, -8.826624]
+- [5.64798, -7.724337]
+- [4.255042, -6.327477]
+- [4.255042, 6.327477]
+- [5.64798, 7.724337]
+- [7.299429, 8.826624]
+- [2.045835, 0.974014]
+- [2.424021, 2.886609]
+- [3.168412, 4.693677]
