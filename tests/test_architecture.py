@@ -35,8 +35,8 @@ ROOT_NAME = "swarm_pymunk"
 HEAVY = ("pymunk", "imageio", "matplotlib")
 """Libraries the pure modules never reach."""
 
-ENGINE = ("engine/world.py",)
-"""The engine adapter: pure modules never reach it."""
+ENGINE = ("engine/world.py", "engine/direct.py")
+"""The engine adapter and its direct path: pure modules never reach them."""
 
 PURE_PREFIXES = ("laws/", "robots/", "shapes/")
 """Folders whose every module is pure, but for NOT_PURE."""
@@ -55,6 +55,7 @@ PURE = (
     "atlas/refine.py",
     "engine/__init__.py",
     "engine/io_kernels.py",
+    "engine/direct_kernels.py",
     "engine/bodies.py",
     "engine/protocol.py",
     "results/__init__.py",

@@ -1,8 +1,10 @@
 """The pymunk adapter: the only module that imports pymunk.
 
 Robots are dynamic `Body` + `Circle`; obstacles and arena walls are static shapes. State goes
-in and forces go out through `pymunk.batch`, one call per tick, in a fixed body order
-(`Space.threads = 1`, bodies added in robot order). Chipmunk integrates semi-implicitly:
+in and forces go out through compiled loads and stores on Chipmunk's memory (`engine.direct`,
+chosen by a self-test at creation), else through `pymunk.batch`, one call per tick, in a
+fixed body order (`Space.threads = 1`, bodies added in robot order). Chipmunk integrates
+semi-implicitly:
 positions (and headings) advance with the old velocity, then velocities take the force (and
 the floor drag, applied as `Space.damping` = exp(−γ), i.e. v ← v·exp(−γ dt) exactly).
 
@@ -21,6 +23,7 @@ import numpy as np
 import pymunk
 import pymunk.batch as batch
 
+from swarm_pymunk.engine import direct
 from swarm_pymunk.engine.bodies import (
     Bodies,
     Disc,
@@ -79,10 +82,18 @@ class World:
         threads: Chipmunk's threaded solver (`Space(threaded=True)`, `threads`) for
             `benchmarks/bench_threads.py` only: with 2 threads the same run gives different
             trajectories from run to run (README, Performance), so no scenario key sets it.
+        engine_path: 'direct', 'batch' or None: how bodies are read and written
+            (`engine.direct.choose`; None: `SWARM_PYMUNK_ENGINE`, else the self-test).
     """
 
     def __init__(
-        self, bodies: Bodies, statics: list[Static], physics: Physics, *, threads: int = 1
+        self,
+        bodies: Bodies,
+        statics: list[Static],
+        physics: Physics,
+        *,
+        threads: int = 1,
+        engine_path: str | None = None,
     ):
         self.dt = physics.dt
         self.space = pymunk.Space(threaded=threads > 1)
@@ -114,6 +125,7 @@ class World:
         self._io = batch.Buffer()
         self._contact_io = batch.Buffer()
         self._theta, self._omega = np.zeros(self.n), np.zeros(self.n)  # read_state's scratch
+        self._direct = _direct_io(self, engine_path)  # None: the pymunk.batch path
         self._reindex()
 
     def _reindex(self) -> None:
@@ -134,6 +146,8 @@ class World:
         self._vel_rows, self._vel_buf = _rows(len(raw), 2)
         self._wrench_rows, self._wrench_buf = _rows(len(raw), _WRENCH_STRIDE)
         self._identity = self._k == self.n and bool(np.all(self._order == np.arange(self.n)))
+        if self._direct is not None:
+            self._direct.rebuild(self.alive)
 
     def _count_rr(self, arbiter: pymunk.Arbiter, space: pymunk.Space, data: object) -> None:
         self.contacts["robot_robot"] += 1
@@ -147,6 +161,8 @@ class World:
 
     def write_forces(self, force: np.ndarray) -> None:
         """Apply forces (N, 2), N, to living robots for the next step (Chipmunk resets them)."""
+        if self._direct is not None:
+            return self._direct.write_forces(force)
         self._force_rows[: self._k] = force if self._identity else force[self._order]
         batch.set_space_bodies(self.space, _FORCE, self._force_buf)
 
@@ -157,6 +173,8 @@ class World:
         turn (infinite moment): only positions and velocities are read, θ is their start
         heading and ω = 0, as Chipmunk holds them.
         """
+        if self._direct is not None:
+            return self._direct.read_pose(q, v, theta, omega)
         self._io.clear()
         fields, stride, first = (
             (_POSE, _POSE_STRIDE, _POSE_FIRST)
@@ -169,6 +187,8 @@ class World:
 
     def write_wrench(self, force: np.ndarray, torque: np.ndarray) -> None:
         """Apply forces (N, 2), N, and torques (N,), N·m, to living robots for the next step."""
+        if self._direct is not None:
+            return self._direct.write_wrench(force, torque)
         rows = self._wrench_rows[: self._k]
         rows[:, _WRENCH_COLS[_F.FORCE]] = force if self._identity else force[self._order]
         rows[:, _WRENCH_COLS[_F.TORQUE]][:, 0] = torque if self._identity else torque[self._order]
@@ -186,6 +206,8 @@ class World:
 
     def write_velocities(self, v: np.ndarray) -> None:
         """Set velocities (N, 2), m/s, of living robots."""
+        if self._direct is not None:
+            return self._direct.write_velocities(v)
         self._vel_rows[: self._k] = v if self._identity else v[self._order]
         batch.set_space_bodies(self.space, _VELOCITY, self._vel_buf)
 
@@ -201,6 +223,16 @@ class World:
                 self.space.remove(body, *body.shapes)
                 self.alive[i] = False
         self._reindex()
+
+
+def _direct_io(world: World, path: str | None) -> direct.DirectIO | None:
+    """The direct path's reader/writer if `direct.choose` picks it, else None (a warning)."""
+    chosen, why = direct.choose(path)
+    if not chosen:
+        if why is not None:
+            direct.fall_back(why)
+        return None
+    return direct.DirectIO(world.bodies, world.space, world._turns, world._angles)
 
 
 def _robots(
