@@ -181,11 +181,12 @@ def time_bare(scenario: Scenario, log: ForceLog) -> float:
 
     The pushes come from the full run, so the bodies move exactly as in (b) and Chipmunk's
     broadphase does the same work: only batch writes (forces, or forces and torques) and
-    Space.step are timed.
+    Space.step are timed. The world is pymunk's own way in (`pymunk.batch`) whichever path
+    the run takes, so (a) is the same baseline on both.
     """
     best = float("inf")
     for _ in range(3):
-        world = build_loop(scenario).loop.world
+        world = build_loop(scenario, world=batch_world).loop.world
         t0 = time.perf_counter()
         if log.torques:
             for force, torque in zip(log.forces, log.torques, strict=True):
@@ -197,6 +198,16 @@ def time_bare(scenario: Scenario, log: ForceLog) -> float:
                 world.step()
         best = min(best, time.perf_counter() - t0)
     return best / len(log.forces)
+
+
+def batch_world(scenario: Scenario, setup: Setup) -> Any:
+    """The run's world on the `pymunk.batch` path (bare pymunk's writes)."""
+    from swarm_pymunk.engine.world import World
+    from swarm_pymunk.run.physical import world_records
+
+    s = setup
+    records = world_records(scenario, s.start, s.radii, s.masses, s.frictions, s.elasticities)
+    return World(*records, engine_path="batch")
 
 
 def stage_breakdown(scenario: Scenario) -> dict[str, float]:
