@@ -154,6 +154,24 @@ def test_removal_contacts_and_depth_are_the_same_on_both_paths(turns):
     assert ta.shape == (300, 6 * n)
 
 
+def test_removal_by_an_event_with_a_garbage_collection_is_the_same_on_both_paths(monkeypatch):
+    """failures.yaml removes robots at 60 s; a collection right after changes nothing."""
+    remove = World.remove
+
+    def remove_and_collect(self, robots):
+        remove(self, robots)
+        gc.collect()
+
+    monkeypatch.setattr(World, "remove", remove_and_collect)
+    sc = load_scenario(SCENARIOS / "physics/failures.yaml", {"duration": 62.0})
+    runs = {}
+    for path in ("direct", "batch"):
+        monkeypatch.setenv(direct.ENV, path)
+        runs[path] = simulate(sc)
+    assert not runs["direct"].alive[-1].all()
+    assert_same_run(runs["direct"], runs["batch"])
+
+
 def test_removed_bodies_are_not_written():
     """After removal the address array holds 0 for them: a write reaches only the living."""
     world = World(crowd(), [], PHYSICS, engine_path="direct")
