@@ -143,6 +143,9 @@ def _warn_once(why: str) -> None:
 class DirectIO:
     """The robots' state read and written at their cpBody addresses (robot order).
 
+    Arrays are float64 in robot order, any strides (the plant's wrench comes as views of one
+    buffer): the kernels read them in place, no copy.
+
     Args:
         bodies: the robots' pymunk bodies, in robot order, kept referenced by the caller.
         space: the space they are in (its sleeping setting: a store wakes no body).
@@ -174,23 +177,17 @@ class DirectIO:
     def write_forces(self, force: np.ndarray) -> None:
         """Store forces (N, 2), N, of the living robots (waking sleeping ones first)."""
         self._wake()
-        k.write_vectors(self.addrs, self._force, np.ascontiguousarray(force, dtype=float))
+        k.write_vectors(self.addrs, self._force, force)
 
     def write_wrench(self, force: np.ndarray, torque: np.ndarray) -> None:
         """Store forces (N, 2), N, and torques (N,), N·m, of the living robots."""
         self._wake()
-        k.write_wrench(
-            self.addrs,
-            self._force,
-            self._torque,
-            np.ascontiguousarray(force, dtype=float),
-            np.ascontiguousarray(torque, dtype=float),
-        )
+        k.write_wrench(self.addrs, self._force, self._torque, force, torque)  # views as given
 
     def write_velocities(self, v: np.ndarray) -> None:
         """Store velocities (N, 2), m/s, of the living robots."""
         self._wake()
-        k.write_vectors(self.addrs, self._velocity, np.ascontiguousarray(v, dtype=float))
+        k.write_vectors(self.addrs, self._velocity, v)
 
     def _wake(self) -> None:
         """Wake sleeping robots as pymunk's setters do (only if the space lets bodies sleep)."""
