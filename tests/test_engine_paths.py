@@ -236,6 +236,33 @@ def test_a_wrong_offset_falls_back_with_one_warning_and_the_same_run(monkeypatch
     assert not fallen.alive[-1].all()  # the removal at 60 s happened on both
 
 
+def test_an_offset_beyond_the_struct_is_never_read(monkeypatch):
+    monkeypatch.setitem(direct.OFFSETS, "torque", 4096)
+    monkeypatch.delenv(direct.ENV, raising=False)
+    with pytest.warns(direct.EngineWarning, match="cpBody.torque at byte 4096 is outside"):
+        world = World(crowd(), [], PHYSICS)
+    assert world._direct is None
+
+
+def test_a_bad_engine_variable_is_one_line_naming_it(tmp_path):
+    env = {**os.environ, direct.ENV: "fast"}
+    args = ["run", str(SCENARIOS / "physics/wall.yaml"), "--set", "duration=1", "--quiet"]
+    done = subprocess.run(
+        [sys.executable, "-m", "swarm_pymunk", *args, "--video", "none", "--out", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+    )
+    assert done.returncode == 2
+    assert (
+        done.stderr.strip()
+        .splitlines()[-1]
+        .endswith("SWARM_PYMUNK_ENGINE = 'fast': expected 'direct' or 'batch' (or unset)")
+    )
+    assert "Traceback" not in done.stderr
+
+
 def test_an_unchecked_pymunk_version_falls_back(monkeypatch):
     monkeypatch.setattr(direct.pymunk, "version", "7.9.0")
     monkeypatch.delenv(direct.ENV, raising=False)

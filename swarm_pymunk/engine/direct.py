@@ -33,6 +33,7 @@ import pymunk
 from pymunk._chipmunk import ffi
 
 from swarm_pymunk.engine import direct_kernels as k
+from swarm_pymunk.errors import InputError
 
 ENV = "SWARM_PYMUNK_ENGINE"
 """Environment variable forcing a path: 'batch' or 'direct' (internal)."""
@@ -51,6 +52,9 @@ OFFSETS = {
 }
 """Byte offsets in a cpBody of the fields the direct path touches (vectors: x then y)."""
 
+
+MAX_OFFSET = 256
+"""The largest offset the self-test will read (the struct is 272 bytes in the build seen)."""
 
 STORED = ("velocity", "force", "torque")
 """The fields the direct path writes (position and angle are only read: pymunk's getters
@@ -76,6 +80,9 @@ def _probe(offsets: tuple[tuple[str, int], ...], version: str, chipmunk: str) ->
     if LAYOUTS_SEEN.get(version) != chipmunk:
         return f"pymunk {version} (Chipmunk {chipmunk}) is not a version whose layout was checked"
     off = dict(offsets)
+    for name, at in off.items():  # never touch memory beyond a cpBody (~270 bytes)
+        if not (0 <= at <= MAX_OFFSET and at % 8 == 0):
+            return f"cpBody.{name} at byte {at} is outside a cpBody's aligned words"
     space = pymunk.Space()
     space.sleep_time_threshold = 1.0
     body = pymunk.Body(1.25, 3.5)
@@ -109,15 +116,25 @@ def _probe(offsets: tuple[tuple[str, int], ...], version: str, chipmunk: str) ->
     return None
 
 
+def forced_path() -> str | None:
+    """The path `SWARM_PYMUNK_ENGINE` forces ('direct', 'batch'), or None when it is unset.
+
+    Raises InputError for any other value (checked before a run by `run.setup.preflight`).
+    """
+    path = os.environ.get(ENV) or None
+    if path not in (None, "direct", "batch"):
+        raise InputError(f"{ENV} = {path!r}: expected 'direct' or 'batch' (or unset)")
+    return path
+
+
 def choose(path: str | None = None) -> tuple[bool, str | None]:
     """Whether this process runs the direct path, and if not why (None when forced to batch).
 
     `path`: 'direct', 'batch' or None (then `SWARM_PYMUNK_ENGINE`, else the self-test).
-    Raises RuntimeError when the direct path is forced and its self-test fails.
+    Raises InputError for another value, RuntimeError when the direct path is forced and its
+    self-test fails.
     """
-    path = path or os.environ.get(ENV) or None
-    if path not in (None, "direct", "batch"):
-        raise ValueError(f"{ENV} = {path!r}: expected 'direct' or 'batch'")
+    path = path or forced_path()
     if path == "batch":
         return False, None
     why = _probe(_offsets_now(), pymunk.version, pymunk.chipmunk_version)

@@ -84,7 +84,11 @@ def preflight(scenario: Scenario, shape_cache: ShapeCache | None = None) -> Setu
 
     Raises:
         ScenarioError: the first problem found, as `run` reports it.
+        InputError: `SWARM_PYMUNK_ENGINE` names no engine path.
     """
+    from swarm_pymunk.engine.direct import forced_path  # pymunk: only when a run is near
+
+    forced_path()
     return prepare(scenario, np.random.default_rng(scenario.seed), shape_cache)
 
 
