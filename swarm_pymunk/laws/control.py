@@ -24,6 +24,7 @@ from swarm_pymunk.laws.pairs import PairForces, PairTerms
 from swarm_pymunk.laws.tick_kernels import shape_command
 from swarm_pymunk.robots.limits import DelayLine, self_estimate
 from swarm_pymunk.shapes.base import Shape
+from swarm_pymunk.shapes.motion import feedforward
 
 if TYPE_CHECKING:
     from swarm_pymunk.laws.steering_forces import Steering
@@ -67,6 +68,8 @@ class ControlLaw:
         localisation: each robot's estimate of its own position (None: exact).
         delay: k ≥ 0, control ticks between sensing and acting.
         steering: the gyroscopic steering around sensed surfaces (`steering`), or None.
+        feedforward: add what the shape's known motion asks (`motion.feedforward`) when the
+            target moves (`control.feedforward`).
     """
 
     def __init__(
@@ -78,6 +81,7 @@ class ControlLaw:
         localisation: Localisation | None = None,
         delay: int = 0,
         steering: Steering | None = None,
+        feedforward: bool = False,
     ):
         self.shape_gain = float(shape_gain)
         self.damping = float(damping)
@@ -86,6 +90,7 @@ class ControlLaw:
         self.localisation = localisation
         self.delay = DelayLine(delay)
         self.steering = steering
+        self.feedforward = bool(feedforward)
 
     def shape_and_damping(
         self, q: np.ndarray, v: np.ndarray, shape: Shape
@@ -117,6 +122,10 @@ class ControlLaw:
         u += self.delay.push(sensed)
         if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
             u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)
+        frame = shape.frame
+        if self.feedforward and frame is not None:  # the frame's motion, known as s is
+            term = (-2.0 * self.shape_gain) * s[:, None] * grad_s if frame.scale != 1.0 else None
+            u += feedforward(frame, own, v, self.damping, term)
         if not alive.all():
             u[~alive] = 0.0
         return ControlOutput(u, s, grad_s, terms, target, obstacle, own is q)

@@ -25,8 +25,13 @@ SERIES = (
     "shape_index",
     "n_alive",
     "max_penetration",
+    "shape_x",
+    "shape_y",
+    "shape_angle",
+    "shape_scale",
+    "tracking_lag",
 )
-"""Per-frame series of a Result, in this order."""
+"""Per-frame series of a Result, in this order (`shape_*`: the target's pose a, θ, σ)."""
 
 FINAL_METRICS = (
     "boundary_error_mean",
@@ -227,6 +232,8 @@ def frame_series(
     contacts: int,
     target: int,
     penetration: float = 0.0,
+    pose: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
+    lag: float = 0.0,
 ) -> dict[str, float]:
     """One recorded frame's SERIES values, from the living robots' quantities.
 
@@ -239,6 +246,8 @@ def frame_series(
         contacts: contact begins so far.
         target: index of the current target shape.
         penetration: deepest contact overlap since the previous frame, m.
+        pose: the target's pose now: offset x, y (m), angle (rad), scale (`motion.Frame`).
+        lag: `tracking_lag`, m (`motion.tracking_lag`; 0 for a static target).
     """
     n = len(distance)
     return {
@@ -252,6 +261,11 @@ def frame_series(
         "shape_index": target,
         "n_alive": n,
         "max_penetration": penetration,
+        "shape_x": pose[0],
+        "shape_y": pose[1],
+        "shape_angle": pose[2],
+        "shape_scale": pose[3],
+        "tracking_lag": lag,
     }
 
 

@@ -29,8 +29,10 @@ from swarm_pymunk.robots.actuation import Actuation
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.recorder import Frame, FrameSink
 from swarm_pymunk.run.state import TickState
+from swarm_pymunk.run.targets import Targets
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.shapes.base import Shape, boundary_distance
+from swarm_pymunk.shapes.motion import pose, tracking_lag
 
 
 class BlowUp(RuntimeError):
@@ -63,6 +65,8 @@ class Loop:
         timeline: events, shape switches and exploration kicks.
         recorder: where frames go.
         blow_up_speed: a robot faster than this (m/s) ends the run (`physics.max_speed`).
+        targets: where each target is at a time (moving shapes, blends); default: `shapes`
+            as they are.
     """
 
     def __init__(
@@ -76,6 +80,7 @@ class Loop:
         timeline: Timeline,
         recorder: FrameSink,
         blow_up_speed: float,
+        targets: Targets | None = None,
     ):
         self.state = state
         self.clock = clock
@@ -83,6 +88,7 @@ class Loop:
         self.law = law
         self.actuation = actuation
         self.shapes = shapes
+        self.targets = targets if targets is not None else Targets(shapes)
         self.timeline = timeline
         self.recorder = recorder
         self.blow_up_speed = blow_up_speed
@@ -158,7 +164,13 @@ class Loop:
         state = self.timeline.switch_on_time(state)
         q, v = self.actuation.controlled(state)
         command = self.law.command(
-            q, v, state.alive, state.tick, self.shapes[state.target], state.target, want_energy
+            q,
+            v,
+            state.alive,
+            state.tick,
+            self.targets.at(state.target, state.t),
+            state.target,
+            want_energy,
         )
         pairs, tally = command.pairs, self.tally
         if q is state.q:  # the pair search ran on the bodies: its nearest pair is theirs
@@ -181,7 +193,7 @@ class Loop:
         """
         alive, law = state.alive, self.law
         qc, vc = self.actuation.controlled(state)
-        shape = self.shapes[state.target]
+        shape = self.targets.at(state.target, state.t)
         if command is None:  # between ticks: sense again
             pairs = law.pairs.pair_terms(qc, alive, state.tick, want_energy=True)
             obstacle = law.obstacles.term(qc, alive) if law.obstacles is not None else None
@@ -214,16 +226,23 @@ class Loop:
         self._nearest = nearest
         self.tally.min_separation = min(self.tally.min_separation, nearest)
         depth, self.depth = self.depth, 0.0
+        distance = boundary_distance(shape, qa)
         self.tally.max_penetration = max(self.tally.max_penetration, depth)
+        lag = 0.0
+        if shape.frame is not None and shape.frame.moving:  # how far ∂S runs ahead of them
+            s_q, g_q = shape.evaluate(qa)
+            lag = tracking_lag(shape.frame, qa, s_q, g_q, distance)
         series = frame_series(
             s=s,
-            distance=boundary_distance(shape, qa),
+            distance=distance,
             v=va,
             energy=e,
             min_distance=nearest,
             contacts=sum(self.world.contacts.values()),
             target=state.target,
             penetration=depth,
+            pose=pose(shape.frame),
+            lag=lag,
         )
         return Frame(state.t, q, v, alive, self.force, state.theta, series)
 

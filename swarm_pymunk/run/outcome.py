@@ -111,12 +111,13 @@ def run_metrics(run: Run, recording: Recording) -> dict[str, Any]:
     alive = recording.alive[-1]
     final = recording.positions[-1]
     target = int(recording.series["shape_index"][-1])
+    shape = loop.targets.at(target, float(recording.times[-1]))  # where ∂S is at the end
     prox = scenario.control.proximity
     metrics = final_metrics(
         times=recording.times,
         series=recording.series,
         final_positions=final[alive],
-        final_distance=boundary_distance(setup.shapes[target], final[alive]),
+        final_distance=boundary_distance(shape, final[alive]),
         edge_lengths=edge_lengths(final, setup.edges, alive) if len(setup.edges) else None,
         epsilon=prox.range if prox is not None else None,
         tolerance=scenario.metrics.tolerance,
@@ -124,9 +125,7 @@ def run_metrics(run: Run, recording: Recording) -> dict[str, Any]:
         tally=loop.tally,
         contacts=loop.world.contacts,
     )
-    metrics["coverage"] = coverage_of(
-        setup.shapes[target], final[alive], run.scenario.metrics.tolerance
-    )
+    metrics["coverage"] = coverage_of(shape, final[alive], run.scenario.metrics.tolerance)
     return metrics
 
 

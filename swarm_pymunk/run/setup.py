@@ -15,6 +15,7 @@ import numpy as np
 from swarm_pymunk.errors import ScenarioError
 from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
 from swarm_pymunk.run.loop import Loop
+from swarm_pymunk.run.motions import check_motions
 from swarm_pymunk.run.physical import start_overlaps
 from swarm_pymunk.run.starts import draw_per_robot, overlapping_pairs, start_positions
 from swarm_pymunk.schema.scenario import Scenario
@@ -68,6 +69,7 @@ def prepare(
     _check_start(scenario, start, radii)
     edges = _proximity_graph(scenario, start)
     shapes = scenario_shapes(scenario, shape_cache)
+    check_motions(scenario, shapes)
     sensing_seed = int(rng.integers(0, 2**63 - 1))
     return Setup(
         radii, masses, frictions, elasticities, nominal, start, edges, shapes, sensing_seed

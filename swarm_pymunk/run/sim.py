@@ -42,6 +42,7 @@ from swarm_pymunk.run.physical import world_records
 from swarm_pymunk.run.recorder import FrameSink, MemoryRecorder, StreamRecorder, scenario_tracks
 from swarm_pymunk.run.setup import Run, Setup, prepare
 from swarm_pymunk.run.state import initial_state
+from swarm_pymunk.run.targets import Targets
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.shapes.base import boundary_distance
@@ -88,6 +89,7 @@ def wire(
     n = scenario.robots.count
     for shape in setup.shapes:  # sample each target's ∂S now, not inside the first frame
         shape.boundary_curves()
+    targets = Targets.of(scenario, setup.shapes)
     timeline = Timeline(
         scenario.events,
         scenario.schedule,
@@ -95,7 +97,7 @@ def wire(
         scenario.control_period,
         scenario.metrics.tolerance,
         scenario.metrics.speed_tolerance,
-        lambda target, q: boundary_distance(setup.shapes[target], q),
+        lambda target, q, t: boundary_distance(targets.at(target, t), q),
         rng,
     )
     clock = Clock.of(scenario)
@@ -112,16 +114,22 @@ def wire(
         setup.sensing_seed,
         compiled=compiled,
     )
+    state = initial_state(setup.start, actuation.width)
+    engine = (world or make_world)(scenario, setup)
+    if any(scenario.robots.velocity):  # every robot starts moving (`robots.velocity`)
+        state = state.evolve(v=np.tile(np.asarray(scenario.robots.velocity, dtype=float), (n, 1)))
+        engine.write_velocities(state.v)
     loop = Loop(
-        initial_state(setup.start, actuation.width),
+        state,
         clock,
-        (world or make_world)(scenario, setup),
+        engine,
         control_law(scenario, setup, compiled=compiled),
         actuation,
         setup.shapes,
         timeline,
         recorder,
         scenario.physics.max_speed,
+        targets,
     )
     return Run(scenario, setup, loop)
 
@@ -152,6 +160,7 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
         own,
         sensing.delay,
         steering=steering(scenario, compiled=compiled),
+        feedforward=control.feedforward,
     )
 
 

@@ -18,8 +18,9 @@ from swarm_pymunk.run.state import TickState
 from swarm_pymunk.schema.scenario import Exploration, Kick, RemoveRobots, ScheduleEntry
 from swarm_pymunk.shapes.base import first_order_distance
 
-Distance = Callable[[int, np.ndarray], np.ndarray]
-"""distance(target, q) -> (M,) distance of positions q (M, 2) to that target's ∂S, m."""
+Distance = Callable[[int, np.ndarray, float], np.ndarray]
+"""distance(target, q, t) -> (M,) distance of positions q (M, 2) to that target's ∂S at time
+t (s), m."""
 
 
 class Timeline:
@@ -93,7 +94,7 @@ class Timeline:
         if self.exploration is not None:
             state = self._explore(state, first_order_distance(command.s, command.grad_s), speed2)
         if converged_due:
-            dist = self.distance(state.target, state.q[alive])
+            dist = self.distance(state.target, state.q[alive], state.t)
             if np.all(dist < self.tolerance) and np.all(speed2[alive] < self.speed_tolerance**2):
                 state = self._switch(state)
         return state

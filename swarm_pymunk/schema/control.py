@@ -7,6 +7,7 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator, model_validator
 
 from swarm_pymunk.schema.common import (
+    Flag,
     Length,
     Model,
     NonNegativeFloat,
@@ -221,6 +222,12 @@ class Control(Model):
     )
     exploration: Exploration | None = Field(
         None, description="Random kicks for robots stuck off the boundary; null = off."
+    )
+    feedforward: Flag = Field(
+        False,
+        description="Add the target's known motion to eq. 3 (the frame's velocity, "
+        "acceleration and turning at each robot): in the shape's frame the closed loop is "
+        "then the static one. false: the paper's law on the moving s(q, t), which lags.",
     )
     backend: Literal["numba", "numpy"] = Field(
         "numba",

@@ -175,7 +175,12 @@ class Robots(Model):
     )
     friction: PerRobot = Field(0.5, description="Contact friction coefficient (pymunk).")
     elasticity: PerRobot = Field(0.0, description="Contact elasticity, 0..1 (pymunk).")
-    start: Start = Field(description="Initial positions; robots start at rest.")
+    start: Start = Field(description="Initial positions.")
+    velocity: Vec2 = Field(
+        (0.0, 0.0),
+        description="Initial velocity of every robot, [vx, vy] m/s (default: at rest; a "
+        "diff-drive robot keeps only the part along its heading).",
+    )
     model: RobotModel = Field(
         default_factory=PointModel,
         description="{kind: point} (default, the paper's double integrator) or {kind: "

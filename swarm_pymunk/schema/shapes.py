@@ -16,6 +16,7 @@ from swarm_pymunk.schema.common import (
     integer,
     number,
 )
+from swarm_pymunk.schema.motion import Motion
 from swarm_pymunk.schema.polygon import check_simple
 
 SuperExponent = number(ge=2.0, le=32.0)
@@ -33,6 +34,11 @@ class ShapeBase(Model):
         False,
         description="Rescale s by a constant so that |∇s| ≈ 1 on average along the boundary "
         "(same zero set; gains then mean the same on every shape).",
+    )
+    motion: Motion | None = Field(
+        None,
+        description="How the shape moves, turns and grows: {kind: linear, ...}, {kind: "
+        "waypoints, ...} or {kind: follow, obstacle: i}; null = static.",
     )
 
 

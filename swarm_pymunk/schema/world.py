@@ -97,6 +97,11 @@ class ScheduleEntry(Model):
         description="Time of the switch, s, or 'converged' (after the previous target converged)."
     )
     shape: ShapeSpec
+    blend: NonNegativeFloat = Field(
+        0.0,
+        description="Morph from the previous target to this one over this many seconds "
+        "after the switch (0: switch at once).",
+    )
 
 
 class RemoveRobots(Model):

@@ -6,17 +6,22 @@ import json
 import os
 import warnings
 from collections import OrderedDict
+from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from swarm_pymunk.errors import ScenarioError, ScenarioWarning
 from swarm_pymunk.schema import shapes as spec_types
+from swarm_pymunk.schema.motion import LinearMotion, WaypointMotion
 from swarm_pymunk.shapes.analytic import Circle, Ellipse, Star, Superellipse
 from swarm_pymunk.shapes.base import BuiltShape, Shape, normalized
 from swarm_pymunk.shapes.general import UnionOfShapes, fit_general
+from swarm_pymunk.shapes.moving import MovingShape
 from swarm_pymunk.shapes.outline import ShapeInputError
+from swarm_pymunk.shapes.paths import Path as Path_
+from swarm_pymunk.shapes.paths import make_path
 
 if TYPE_CHECKING:
     from swarm_pymunk.schema.scenario import Scenario
@@ -57,10 +62,12 @@ def build_shape(
     *,
     path: str = "shape",
     cache: ShapeCache | None = None,
+    obstacles: Sequence[Any] = (),
 ) -> Shape:
     """Build the field described by `spec`; relative file paths resolve against `base_dir`.
 
-    `path` is the spec's key path in the scenario, for messages (`schedule.2.shape`).
+    `path` is the spec's key path in the scenario, for messages (`schedule.2.shape`);
+    `obstacles` the scenario's, for a `follow` motion.
 
     Raises:
         ScenarioError: bad input, naming the key (e.g. `shape.font`, `shape.inside.0`).
@@ -69,6 +76,9 @@ def build_shape(
         ScenarioWarning: spurious zero-set components or local minima of f (paper §7).
     """
     base = Path(base_dir) if base_dir is not None else Path.cwd()
+    motion = spec.motion
+    if motion is not None:  # the static shape is built (and cached) once, then carried
+        spec = spec.model_copy(update={"motion": None})
     key = _cache_key(spec, base) if cache is not None else ""
     built = cache.get(key) if cache is not None else None
     if built is None:
@@ -80,7 +90,47 @@ def build_shape(
             cache.put(key, built)
     for message in built.warnings:
         warnings.warn(_under(path, message), ScenarioWarning, stacklevel=2)
-    return built.shape
+    if motion is None:
+        return built.shape
+    if motion.kind == "follow":
+        return MovingShape(built.shape, _follow(motion.obstacle, obstacles, f"{path}.motion"))
+    return moving(built.shape, motion, getattr(spec, "center", None))
+
+
+def _follow(i: int, obstacles: Sequence[Any], path: str) -> Path_:
+    """The path of obstacle i (about its centre), for a shape that follows it."""
+    if i >= len(obstacles):
+        raise ScenarioError(
+            f"{path}.obstacle",
+            f"expected the index of a moving obstacle, got {i}: the scenario has "
+            f"{len(obstacles)} obstacle(s)",
+        )
+    motion = getattr(obstacles[i], "motion", None)
+    if motion is None:
+        raise ScenarioError(
+            f"{path}.obstacle",
+            f"obstacles.{i} does not move: follow needs an obstacle with a motion",
+        )
+    return make_path(motion, obstacle_centre(obstacles[i]))
+
+
+def obstacle_centre(obstacle: Any) -> np.ndarray:
+    """The centre of an obstacle block (2,), m (a segment's middle, a polygon's vertex mean)."""
+    if hasattr(obstacle, "center"):
+        return np.asarray(obstacle.center, dtype=float)
+    if hasattr(obstacle, "a"):
+        return (np.asarray(obstacle.a, dtype=float) + np.asarray(obstacle.b, dtype=float)) / 2
+    return np.asarray(obstacle.points, dtype=float).mean(axis=0)
+
+
+def moving(
+    shape: Shape, motion: LinearMotion | WaypointMotion, center: tuple[float, float] | None
+) -> MovingShape:
+    """`shape` carried by `motion`; the default pivot is `center`, else the box's centre."""
+    if center is None:
+        x0, y0, x1, y1 = shape.bounds
+        center = ((x0 + x1) / 2, (y0 + y1) / 2)
+    return MovingShape(shape, make_path(motion, np.asarray(center, dtype=float)))
 
 
 def scenario_shapes(scenario: Scenario, cache: ShapeCache | None = None) -> list[Shape]:
@@ -88,9 +138,11 @@ def scenario_shapes(scenario: Scenario, cache: ShapeCache | None = None) -> list
 
     File paths inside shapes are absolute once the scenario is loaded.
     """
-    shapes = [build_shape(scenario.shape, cache=cache)]
+    obstacles = scenario.obstacles
+    shapes = [build_shape(scenario.shape, cache=cache, obstacles=obstacles)]
     for k, entry in enumerate(scenario.schedule):
-        shapes.append(build_shape(entry.shape, path=f"schedule.{k}.shape", cache=cache))
+        path = f"schedule.{k}.shape"
+        shapes.append(build_shape(entry.shape, path=path, cache=cache, obstacles=obstacles))
     return shapes
 
 
@@ -121,6 +173,10 @@ def _build_union(spec: spec_types.UnionShape, base: Path) -> BuiltShape:
     parts: list[Shape] = []
     notes: list[str] = []
     for i, part in enumerate(spec.shapes):
+        if part.motion is not None:
+            raise ShapeInputError(
+                f"shapes.{i}.motion", "a part of a union cannot move alone: give the union a motion"
+            )
         try:
             built = _build(part, base)
         except ShapeInputError as exc:

@@ -29,6 +29,7 @@ exceeded, by at most MIN_CHORD / 2.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
@@ -102,6 +103,21 @@ class BoundaryCurves:
             refined.append(pts)
             deviation = max(deviation, dev)
         return cls(refined, deviation, shape)
+
+    def carried(self, move: Callable[[np.ndarray], np.ndarray], scale: float) -> BoundaryCurves:
+        """The same chords moved by a similarity `move` ((M, 2) -> (M, 2)) of ratio `scale`.
+
+        A similarity maps chords to chords and scales their departure from ∂S by `scale`;
+        the copy measures distances to its chords only (no Newton step onto a field).
+        """
+        curves = object.__new__(BoundaryCurves)
+        curves.deviation = self.deviation * float(scale)
+        curves.shape = None
+        curves.a = np.ascontiguousarray(move(self.a))
+        curves.b = np.ascontiguousarray(move(self.b))
+        curves.boxes = _hierarchy(curves.a, curves.b)
+        curves._hint = np.zeros(0, dtype=np.int64)
+        return curves
 
     def distance(self, q: np.ndarray) -> np.ndarray:
         """Distance from each point of q (N, 2) to the sampled ∂S, (N,), m."""
