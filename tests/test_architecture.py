@@ -62,9 +62,11 @@ PURE = (
     "run/__init__.py",
     "run/clock.py",
     "run/loop.py",
+    "run/motions.py",
     "run/recorder.py",
     "run/starts.py",
     "run/state.py",
+    "run/targets.py",
     "run/timeline.py",
     "sweep/effects.py",
 )

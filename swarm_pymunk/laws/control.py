@@ -122,7 +122,7 @@ class ControlLaw:
         u += self.delay.push(sensed)
         if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
             u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)
-        frame = shape.frame
+        frame = shape.motion_frame
         if self.feedforward and frame is not None:  # the frame's motion, known as s is
             term = (-2.0 * self.shape_gain) * s[:, None] * grad_s if frame.scale != 1.0 else None
             u += feedforward(frame, own, v, self.damping, term)

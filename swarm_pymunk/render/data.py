@@ -86,6 +86,39 @@ class ShapeCache:
         shapes = self.all()
         return shapes[min(max(int(k), 0), len(shapes) - 1)]
 
+    def moving(self, k: int) -> bool:
+        """Target k moves (its ∂S is drawn where each frame's recorded pose puts it)."""
+        from swarm_pymunk.shapes.moving import MovingShape
+
+        return isinstance(self[k], MovingShape)
+
+    def at_frame(self, k: int, result: Result, index: int) -> Shape:
+        """Target k where saved frame `index` of `result` recorded it (static: as it is)."""
+        from swarm_pymunk.shapes.moving import at_pose
+
+        return at_pose(self[k], frame_pose(result, index))
+
+    def swept_bounds(self, result: Result) -> list[Box]:
+        """Each target's box, and for a moving one its box at 40 of its saved frames, m."""
+        boxes = [s.bounds for s in self.all()]
+        idx = shape_indices(result)
+        for k in range(len(self.all())):
+            frames = np.flatnonzero(idx == k) if self.moving(k) else ()
+            for i in frames[:: max(1, len(frames) // 40)] if len(frames) else ():
+                boxes.append(self.at_frame(k, result, int(i)).bounds)
+            if len(frames):
+                boxes.append(self.at_frame(k, result, int(frames[-1])).bounds)
+        return boxes
+
+
+def frame_pose(result: Result, index: int) -> tuple[float, float, float, float]:
+    """The target's recorded pose (a_x, a_y, θ, σ) at saved frame `index` (static: identity)."""
+    series = result.series or {}
+    names = ("shape_x", "shape_y", "shape_angle", "shape_scale")
+    if not all(name in series and len(series[name]) > index for name in names):
+        return (0.0, 0.0, 0.0, 1.0)
+    return tuple(float(series[name][index]) for name in names)  # type: ignore[return-value]
+
 
 def ring_radius(scenario: Scenario) -> float:
     """Radius of the circles drawn around robots (the `sensing` layer), m.
@@ -126,7 +159,7 @@ def scene_bounds(result: Result, shapes: ShapeCache) -> Box:
     to a dot.
     """
     scenario = result.scenario
-    target = union([s.bounds for s in shapes.all()])
+    target = union(shapes.swept_bounds(result))
     boxes = [target]
     if scenario.arena is not None:
         x0, y0, x1, y1 = scenario.arena.box

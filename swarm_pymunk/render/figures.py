@@ -120,7 +120,8 @@ def _end_state(result: Result, shapes: ShapeCache) -> _End:
     ok = np.asarray(result.alive[-1], dtype=bool) & np.isfinite(final).all(axis=1)
     q = final[ok]
     tol = result.scenario.metrics.tolerance
-    on = boundary_distance(shapes[last], q) <= tol if len(q) else np.zeros(0, bool)
+    shape = shapes.at_frame(last, result, len(result.times) - 1)  # where ∂S is at the end
+    on = boundary_distance(shape, q) <= tol if len(q) else np.zeros(0, bool)
     return _End(first, last, ok, q, on)
 
 
@@ -170,12 +171,13 @@ def final_figure(result: Result, *, dpi: float = 110.0, trajectories: bool = Tru
     frame = _layout(pad_box(scene_bounds(result, shapes), 0.03), len(handles), color_by is not None)
     fig, _ = new_figure(*frame.size, max(dpi, MIN_WIDTH_PX / frame.size[0]))
     ax = fig.add_axes(frame.rect)
-    _draw_targets(ax, shapes, shape_indices(result), end)
+    _draw_targets(ax, shapes, shape_indices(result), end, result)
     _draw_world(ax, scenario)
     _draw_paths(ax, result, end, trajectories)
     _draw_graph(ax, result, end)
     _draw_rings(ax, result, end)
-    mapped = _draw_robots(ax, result, end, frame.pt_per_m, shapes[end.last], color_by)
+    last_shape = shapes.at_frame(end.last, result, len(result.times) - 1)
+    mapped = _draw_robots(ax, result, end, frame.pt_per_m, last_shape, color_by)
     draw_removed(ax, removed_positions(result))
     if mapped is not None:
         left, bottom, width, height = frame.rect
@@ -204,22 +206,40 @@ def final_figure(result: Result, *, dpi: float = 110.0, trajectories: bool = Tru
     return fig
 
 
-def _draw_targets(ax: Axes, shapes: ShapeCache, idx: np.ndarray, end: _End) -> None:
+def _draw_targets(ax: Axes, shapes: ShapeCache, idx: np.ndarray, end: _End, result: Result) -> None:
     """The final target in black; with a schedule, the one before it faint and dashed.
 
     ∂S lies over the trajectories with a white edge, so that no number of paths hides it; in
-    a crowd (more than 200 robots) it is drawn over the robots too, thinner.
+    a crowd (more than 200 robots) it is drawn over the robots too, thinner. A moving target
+    is drawn where it is at the end, where it was at its start (faint, dotted) and the path
+    its pivot travelled (dash-dotted).
     """
     import matplotlib.patheffects as pe
 
     if end.first > 0:
-        for line in boundary_lines(shapes[int(idx[end.first - 1])]):
+        before = int(idx[end.first - 1])
+        for line in boundary_lines(shapes.at_frame(before, result, end.first - 1)):
             ax.plot(*line.T, color="0.72", lw=0.9, ls="--", zorder=1)
+    if shapes.moving(end.last):
+        _draw_motion(ax, shapes, end, result)
     crowd = len(end.ok) > MAX_TRAILS
     lw = 0.8 if crowd else 1.6
     halo = [pe.withStroke(linewidth=lw + 1.6, foreground="white")]
-    for line in boundary_lines(shapes[end.last]):
+    for line in boundary_lines(shapes.at_frame(end.last, result, len(result.times) - 1)):
         ax.plot(*line.T, color="black", lw=lw, zorder=7 if crowd else 4.5, path_effects=halo)
+
+
+def _draw_motion(ax: Axes, shapes: ShapeCache, end: _End, result: Result) -> None:
+    """A moving final target: ∂S at its first frame (dotted) and its pivot's path."""
+    from swarm_pymunk.render.data import frame_pose
+
+    for line in boundary_lines(shapes.at_frame(end.last, result, end.first)):
+        ax.plot(*line.T, color="0.55", lw=0.9, ls=":", zorder=1)
+    pivot = shapes[end.last].path.pivot
+    frames = range(end.first, len(result.times))
+    path = np.array([frame_pose(result, i)[:2] for i in frames]) + pivot
+    ax.plot(*path.T, color="0.3", lw=1.0, ls="-.", zorder=2)
+    ax.plot(*path[-1], ">", color="0.3", ms=5, zorder=2)
 
 
 def _draw_paths(ax: Axes, result: Result, end: _End, trajectories: bool) -> None:

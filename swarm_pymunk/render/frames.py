@@ -170,13 +170,15 @@ class FrameRenderer:
         if k not in self._static:
             s, band = self.style, self.layout.band
             shape = self.shapes[k] if {"boundary", "heatmap"} & self.show else None
+            if self.shapes.moving(k):  # drawn in each frame, where that frame's pose puts it
+                shape = None
             rgbx = np.full((*self.size[::-1], 4), 255, dtype=np.uint8)
             rgbx[band:, :, :3] = static_layer(self.view, self.result.scenario, shape, self.show, s)
             if band:
                 rgbx[: band - 1, :, :3] = s.hud_panel
                 rgbx[band - 1, :, :3] = s.hud_rule
             self._static[k] = rgbx
-            crowd = self.n > s.max_trails and "boundary" in self.show
+            crowd = self.n > s.max_trails and "boundary" in self.show and shape is not None
             self._over[k] = (
                 boundary_layer(self.canvas, self.view, s, shape) if crowd else Layer.empty()
             )
@@ -202,6 +204,9 @@ class FrameRenderer:
             self._trails.draw(k)
         alive, dist = self._draw_moving(k, si)
         self.canvas.draw(self._over[si])
+        if "boundary" in self.show and self.shapes.moving(si):
+            shape = self.shapes.at_frame(si, self.result, k)
+            self.canvas.draw(boundary_layer(self.canvas, self.view, self.style, shape))
         if self.hud is not None:  # last: whatever spilt over the plot's top edge goes
             self.hud.draw(self.canvas, self._static[si], self._hud_state(k, si, alive, dist))
         self._shown = k
@@ -220,7 +225,7 @@ class FrameRenderer:
         alive = np.asarray(self.alive[k], dtype=bool) & np.isfinite(pos).all(axis=1)
         dist = np.full(self.n, np.nan)
         if alive.any():
-            dist[alive] = boundary_distance(self.shapes[si], pos[alive])
+            dist[alive] = boundary_distance(self.shapes.at_frame(si, self.result, k), pos[alive])
         c, v, s = self.canvas, self.view, self.style
         if "edges" in self.show:
             c.draw(edge_layer(c, v, s, pos, alive, self.edges, self.ranges))
@@ -252,7 +257,10 @@ class FrameRenderer:
         return HudState(
             t=float(self.times[k]),
             alive=int(alive.sum()),
-            phi=pick("phi_S", lambda: float(np.sum(self.shapes[si].value(q) ** 2))),
+            phi=pick(
+                "phi_S",
+                lambda: float(np.sum(self.shapes.at_frame(si, self.result, k).value(q) ** 2)),
+            ),
             error_max=pick("boundary_error_max", lambda: float(d.max()) if d.size else nan),
             error_mean=pick("boundary_error_mean", lambda: float(d.mean()) if d.size else nan),
             on=int(np.sum(d <= self.tolerance)),

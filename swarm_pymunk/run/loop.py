@@ -32,7 +32,8 @@ from swarm_pymunk.run.state import TickState
 from swarm_pymunk.run.targets import Targets
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.shapes.base import Shape, boundary_distance
-from swarm_pymunk.shapes.motion import pose, tracking_lag
+from swarm_pymunk.shapes.motion import pose
+from swarm_pymunk.shapes.moving import lag_of
 
 
 class BlowUp(RuntimeError):
@@ -163,15 +164,8 @@ class Loop:
         check_state(state, self.blow_up_speed)
         state = self.timeline.switch_on_time(state)
         q, v = self.actuation.controlled(state)
-        command = self.law.command(
-            q,
-            v,
-            state.alive,
-            state.tick,
-            self.targets.at(state.target, state.t),
-            state.target,
-            want_energy,
-        )
+        shape = self.targets.at(state.target, state.t)
+        command = self.law.command(q, v, state.alive, state.tick, shape, state.target, want_energy)
         pairs, tally = command.pairs, self.tally
         if q is state.q:  # the pair search ran on the bodies: its nearest pair is theirs
             tally.min_separation = min(tally.min_separation, pairs.min_distance)
@@ -228,10 +222,6 @@ class Loop:
         depth, self.depth = self.depth, 0.0
         distance = boundary_distance(shape, qa)
         self.tally.max_penetration = max(self.tally.max_penetration, depth)
-        lag = 0.0
-        if shape.frame is not None and shape.frame.moving:  # how far ∂S runs ahead of them
-            s_q, g_q = shape.evaluate(qa)
-            lag = tracking_lag(shape.frame, qa, s_q, g_q, distance)
         series = frame_series(
             s=s,
             distance=distance,
@@ -241,8 +231,8 @@ class Loop:
             contacts=sum(self.world.contacts.values()),
             target=state.target,
             penetration=depth,
-            pose=pose(shape.frame),
-            lag=lag,
+            pose=pose(shape.motion_frame),
+            lag=lag_of(shape, qa, distance),
         )
         return Frame(state.t, q, v, alive, self.force, state.theta, series)
 

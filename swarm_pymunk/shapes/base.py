@@ -22,11 +22,11 @@ Bounds = tuple[float, float, float, float]
 class Shape(ABC):
     """A target boundary given implicitly by a scalar field s(q).
 
-    `frame` is the pose and rates of the shape's motion now (`motion.Frame`), None for a
-    shape that does not move; `at(t)` is the shape at motion time t (itself when static).
+    `motion_frame` is the pose and rates of the shape's motion now (`motion.Frame`), None
+    for a shape that does not move; `at(t)` is the shape at motion time t (itself when static).
     """
 
-    frame = None
+    motion_frame = None
 
     def at(self, t: float) -> Shape:
         """The shape at motion time t, s (a static shape is the same at every time)."""

@@ -15,7 +15,13 @@ import numpy as np
 
 from swarm_pymunk.shapes.base import Bounds, Shape
 from swarm_pymunk.shapes.distance import BoundaryCurves
-from swarm_pymunk.shapes.motion import Frame, gradient_to_world, to_shape, to_world
+from swarm_pymunk.shapes.motion import (
+    Frame,
+    gradient_to_world,
+    to_shape,
+    to_world,
+    tracking_lag,
+)
 from swarm_pymunk.shapes.paths import Path
 
 
@@ -29,30 +35,30 @@ class Posed(Shape):
 
     def __init__(self, inner: Shape, frame: Frame):
         self.inner = inner
-        self.frame = frame
+        self.motion_frame = frame
 
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """s(q) = s₀(T⁻¹ q) (N,) and ∇s = R ∇s₀ / σ (N, 2) for q (N, 2), m."""
-        s, g = self.inner.evaluate(to_shape(self.frame, q))
-        return s, gradient_to_world(self.frame, g)
+        s, g = self.inner.evaluate(to_shape(self.motion_frame, q))
+        return s, gradient_to_world(self.motion_frame, g)
 
     @property
     def bounds(self) -> Bounds:
         """The box around the inner box's four corners carried by T, m."""
         x0, y0, x1, y1 = self.inner.bounds
-        corners = to_world(self.frame, np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]))
+        corners = to_world(self.motion_frame, np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]))
         lo, hi = corners.min(axis=0), corners.max(axis=0)
         return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
 
     def boundary(self, resolution: int = 400) -> list[np.ndarray]:
         """The inner boundary's polylines carried by T, each (M, 2), m."""
-        return [to_world(self.frame, line) for line in self.inner.boundary(resolution)]
+        return [to_world(self.motion_frame, line) for line in self.inner.boundary(resolution)]
 
     @property
     def constraint_points(self) -> np.ndarray | None:
         """The inner constraint points carried by T, (m, 2), or None."""
         pts = self.inner.constraint_points
-        return None if pts is None else to_world(self.frame, pts)
+        return None if pts is None else to_world(self.motion_frame, pts)
 
     def boundary_curves(self) -> BoundaryCurves | None:
         """The inner sampled ∂S carried by T (built on first use, for coverage)."""
@@ -61,13 +67,14 @@ class Posed(Shape):
             inner = self.inner.boundary_curves()
             if inner is None:
                 return None
-            carried = inner.carried(lambda p: to_world(self.frame, p), self.frame.scale)
+            frame = self.motion_frame
+            carried = inner.carried(lambda p: to_world(frame, p), frame.scale)
             curves = self.__dict__["_boundary_curves"] = carried
         return curves
 
     def distance(self, q: np.ndarray) -> np.ndarray:
         """σ · (the inner distance at T⁻¹ q) (N,), m: a similarity scales distances by σ."""
-        return self.frame.scale * self.inner.distance(to_shape(self.frame, q))
+        return self.motion_frame.scale * self.inner.distance(to_shape(self.motion_frame, q))
 
 
 class MovingShape(Shape):
@@ -144,6 +151,28 @@ class Blend(Shape):
         """The box around both targets' boxes, m."""
         a, b = self.a.bounds, self.b.bounds
         return (min(a[0], b[0]), min(a[1], b[1]), max(a[2], b[2]), max(a[3], b[3]))
+
+
+def at_pose(shape: Shape, pose: tuple[float, float, float, float]) -> Shape:
+    """A moving target placed at a recorded pose (a_x, a_y, θ, σ); a static one as it is."""
+    if not isinstance(shape, MovingShape):
+        return shape
+    x, y, angle, scale = pose
+    zero = np.zeros(2)
+    frame = Frame(shape.path.pivot, np.array([x, y], dtype=float), angle, scale, zero, zero)
+    return Posed(shape.inner, frame)
+
+
+def lag_of(shape: Shape, q: np.ndarray, distance: np.ndarray) -> float:
+    """`tracking_lag` of positions q (M, 2) whose distance to ∂S is `distance` (M,), m.
+
+    0 for a shape that does not move (no field evaluated).
+    """
+    frame = shape.motion_frame
+    if frame is None or not frame.moving:
+        return 0.0
+    s, grad_s = shape.evaluate(q)
+    return tracking_lag(frame, q, s, grad_s, distance)
 
 
 def smoothstep(x: float) -> float:
