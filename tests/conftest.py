@@ -90,6 +90,11 @@ SCENARIO_FILES: dict[str, float | None] = {
     "showcase/grasp-A.yaml": 10.0,
     "showcase/grasp-S.yaml": 10.0,
     "showcase/grasp-P.yaml": 10.0,
+    # moving boundaries: long enough to see the boundary move under a formed swarm
+    "moving/circle-translating.yaml": 40.0,  # of 80 s
+    "moving/rotating-star.yaml": 40.0,  # of 60 s; on the turning star from ~15 s
+    "moving/growing-superellipse.yaml": 30.0,  # of 60 s
+    "moving/morph.yaml": 60.0,  # of 90 s; blends at 25-35 s (circle -> star) and from 55 s
 }
 """Every shipped scenario (path relative to scenarios/) -> the duration, s, its regression
 golden runs for (None: the file's own). The one list every scenario test is driven from;

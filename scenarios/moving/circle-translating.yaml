@@ -14,7 +14,7 @@ control:
   shape_gain: 1.0
   feedforward: false
   interactions:
-    - {kind: repulsion, range: 1.0, exponent: 4}
+    - {kind: repulsion, range: 0.5, exponent: 4}
 robots:
   count: 16
   radius: 0.2

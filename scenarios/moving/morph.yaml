@@ -2,7 +2,7 @@
 # A GRASP-style sequence without jumps: a circle morphs into a five-lobed star over 10 s
 # (schedule blend: the field (1 − β) s_circle + β s_star, β = 3x² − 2x³ of the time since the
 # switch over the blend time), which then morphs into an ellipse turned by 0.5 rad, while the
-# whole ellipse drifts along waypoints. 20 real point robots with contact and repulsion.
+# whole ellipse drifts along waypoints. 16 real point robots with contact and repulsion.
 name: morph
 seed: 6
 duration: 90.0
@@ -10,16 +10,16 @@ control:
   damping: 1.0
   shape_gain: 1.0
   interactions:
-    - {kind: repulsion, range: 1.2, exponent: 4}
+    - {kind: repulsion, range: 0.6, exponent: 4}
 robots:
-  count: 20
+  count: 16
   radius: 0.2
   start: {kind: uniform, box: [-2.0, -2.0, 2.0, 2.0]}
 shape: {kind: circle, center: [0.0, 0.0], radius: 4.0}
 schedule:
   - at: 25.0
     blend: 10.0
-    shape: {kind: star, center: [0.0, 0.0], radius: 4.5, amplitude: 0.25, lobes: 5}
+    shape: {kind: star, center: [0.0, 0.0], radius: 4.5, amplitude: 0.12, lobes: 5}
   - at: 55.0
     blend: 10.0
     shape:

@@ -13,7 +13,7 @@ control:
   shape_gain: 1.0
   feedforward: true
   interactions:
-    - {kind: repulsion, range: 1.2, exponent: 4}
+    - {kind: repulsion, range: 0.8, exponent: 4}
 robots:
   count: 16
   radius: 0.2
@@ -23,7 +23,7 @@ shape:
   kind: star
   center: [0.0, 0.0]
   radius: 5.0
-  amplitude: 0.2
+  amplitude: 0.15
   lobes: 5
   motion: {kind: linear, angular_velocity: 0.05}
 record: {every: 0.2}

@@ -1,3 +1,4 @@
+# long: the study's factor table, one ladder per factor (the motion factors too)
 """The atlas's designed study, as pure data: which factors, which levels, which runs.
 
 Three stages, each decided from the results of the one before (so a rerun reaches the same
@@ -206,7 +207,7 @@ def factors_for(scenario: Scenario, *, quick: bool = False) -> list[Factor]:  # 
     steer = _steer_factor(scenario, lad["steer"])
     if steer is not None:
         out.append(steer)
-    return out
+    return out + _motion_factors(scenario, quick)
 
 
 def _mean(v: Any) -> float:
@@ -290,6 +291,50 @@ def _steer_factor(scenario: Scenario, gains: list[float]) -> Factor | None:
                 "(0: off; the direction is the file's, else local)",
             )
     return None
+
+
+MOTION = {  # name: (key under shape.motion, label, multiples of a reference rate)
+    "speed": ("speed", "boundary speed ‖v‖ (m/s)", 0.05),
+    "angular_velocity": ("angular_velocity", "boundary turning rate ω (rad/s)", 0.02),
+    "scale_rate": ("scale_rate", "boundary growth rate r (1/s)", 0.005),
+}
+"""The motion factors of a target with a `linear` motion, and the unit of each ladder."""
+
+
+def _motion_factors(scenario: Scenario, quick: bool) -> list[Factor]:
+    """How fast the target moves, turns and grows (levels 0 to 16 units), and feed-forward."""
+    motion = scenario.shape.motion
+    if motion is None or motion.kind != "linear":
+        return []
+    steps = [0.0, 1.0, 4.0, 16.0] if quick else [0.0, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0]
+    out = []
+    for name, (key, label, unit) in MOTION.items():
+        now = float(
+            math.hypot(*motion.resolved_velocity) if key == "speed" else getattr(motion, key)
+        )
+        out.append(
+            Factor(
+                name,
+                label,
+                f"shape.motion.{key}",
+                _ladder(now, [unit * k for k in steps]),
+                float(f"{now:.6g}"),
+                note="the target's motion (docs/moving.md)",
+            )
+        )
+    ff = scenario.control.feedforward
+    out.append(
+        Factor(
+            "feedforward",
+            "feed-forward of the motion",
+            "control.feedforward",
+            (False, True),
+            ff,
+            names=("off (the paper's law)", "on"),
+            note="control.feedforward",
+        )
+    )
+    return out
 
 
 @dataclass(frozen=True, slots=True)

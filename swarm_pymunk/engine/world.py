@@ -193,6 +193,32 @@ class World:
         """Advance the space by one fixed dt."""
         self.space.step(self.dt)
 
+    def add_kinematic(self, records: list[Static]) -> None:
+        """One kinematic body per record (each in its own frame), moved by `move_kinematic`.
+
+        A kinematic body has infinite mass and moves only as told: the robots it meets are
+        pushed by it, it is not pushed back.
+        """
+        self.kinematic: list[pymunk.Body] = []
+        for record in records:
+            body = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+            shape = static_shape(record, body)
+            shape.collision_type = OBSTACLE
+            self.space.add(body, shape)
+            self.static_shapes.append(shape)
+            self.kinematic.append(body)
+        self._reindex()
+
+    def move_kinematic(
+        self, positions: np.ndarray, angles: np.ndarray, velocities: np.ndarray, rates: np.ndarray
+    ) -> None:
+        """Set the kinematic bodies' poses (K, 2) m, (K,) rad and rates (K, 2) m/s, (K,) rad/s."""
+        for k, body in enumerate(self.kinematic):  # K obstacles, not the robots
+            body.position = (float(positions[k, 0]), float(positions[k, 1]))
+            body.angle = float(angles[k])
+            body.velocity = (float(velocities[k, 0]), float(velocities[k, 1]))
+            body.angular_velocity = float(rates[k])
+
     def remove(self, robots: np.ndarray) -> None:
         """Take robots (indices) out of the world, e.g. failures."""
         for i in np.asarray(robots, dtype=int).tolist():  # event only, not the hot path

@@ -36,8 +36,14 @@ def assumption_report(scenario: Scenario) -> tuple[list[str], list[str]]:
 
     n = scenario.robots.count
     auto = rep is not None and is_auto_law(rep, scenario)
-    for k, shape in enumerate(scenario_shapes(scenario)):
-        label = "shape" if k == 0 else f"schedule.{k - 1}.shape"
+    from swarm_pymunk.shapes.moving import scale_extremes
+
+    targets = [
+        (("shape" if k == 0 else f"schedule.{k - 1}.shape") + when, posed)
+        for k, moving in enumerate(scenario_shapes(scenario))
+        for when, posed in scale_extremes(moving, scenario.duration)
+    ]
+    for label, shape in targets:
         try:  # the auto law is sized by its own rule, not assumption 1's circles of radius δ
             report = assess(shape, delta=delta, epsilon=eps, n_robots=None if auto else n)
         except ValueError as exc:  # e.g. a zero set too thin for the sampling grid

@@ -14,7 +14,7 @@ per run. q̂_i is robot i's own estimate of its position (q_i unless
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
@@ -70,6 +70,7 @@ class ControlLaw:
         steering: the gyroscopic steering around sensed surfaces (`steering`), or None.
         feedforward: add what the shape's known motion asks (`motion.feedforward`) when the
             target moves (`control.feedforward`).
+        movers: the sensed push of moving obstacles (`run.movers`), or None.
     """
 
     def __init__(
@@ -82,6 +83,7 @@ class ControlLaw:
         delay: int = 0,
         steering: Steering | None = None,
         feedforward: bool = False,
+        movers: MovingTerm | None = None,
     ):
         self.shape_gain = float(shape_gain)
         self.damping = float(damping)
@@ -91,6 +93,7 @@ class ControlLaw:
         self.delay = DelayLine(delay)
         self.steering = steering
         self.feedforward = bool(feedforward)
+        self.movers = movers
 
     def shape_and_damping(
         self, q: np.ndarray, v: np.ndarray, shape: Shape
@@ -119,6 +122,10 @@ class ControlLaw:
         if self.obstacles is not None:
             obstacle = self.obstacles.term(q, alive)
             sensed = sensed + obstacle.u
+        moving = self.movers.term(q, alive) if self.movers is not None else None
+        if moving is not None:  # moving obstacles, sensed like static ones
+            sensed = sensed + moving.u
+            obstacle = moving if obstacle is None else obstacle.plus(moving)
         u += self.delay.push(sensed)
         if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
             u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)
@@ -129,6 +136,14 @@ class ControlLaw:
         if not alive.all():
             u[~alive] = 0.0
         return ControlOutput(u, s, grad_s, terms, target, obstacle, own is q)
+
+
+class MovingTerm(Protocol):
+    """The sensed push of obstacles that move (`run.movers.MovingObstacles`)."""
+
+    def term(self, q: np.ndarray, alive: np.ndarray) -> ObstacleTerm | None:
+        """The push (N, 2), m/s², energy and clips, or None without the obstacle law."""
+        ...
 
 
 @dataclass(frozen=True, slots=True)

@@ -248,6 +248,10 @@ class ObstacleTerm:
     energy: float
     clips: int
 
+    def plus(self, other: ObstacleTerm) -> ObstacleTerm:
+        """The sum of two terms (pushes, energies and clips)."""
+        return ObstacleTerm(self.u + other.u, self.energy + other.energy, self.clips + other.clips)
+
 
 def obstacle_term(law: ObstacleLaw, surfaces: Surfaces, q: np.ndarray) -> ObstacleTerm:
     """The sensed-obstacle push on robots at q (N, 2): Σ_k over surfaces within range.

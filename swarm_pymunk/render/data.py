@@ -92,6 +92,10 @@ class ShapeCache:
 
         return isinstance(self[k], MovingShape)
 
+    def still(self, k: int) -> Shape | None:
+        """Target k if it does not move (drawn once, in the background), else None."""
+        return None if self.moving(k) else self[k]
+
     def at_frame(self, k: int, result: Result, index: int) -> Shape:
         """Target k where saved frame `index` of `result` recorded it (static: as it is)."""
         from swarm_pymunk.shapes.moving import at_pose
@@ -109,6 +113,25 @@ class ShapeCache:
             if len(frames):
                 boxes.append(self.at_frame(k, result, int(frames[-1])).bounds)
         return boxes
+
+
+def obstacle_outline(obstacle: Obstacle) -> np.ndarray:
+    """A closed outline (M, 2) of an obstacle block, m (a segment: its two ends)."""
+    match obstacle.kind:
+        case "box":
+            w, h = obstacle.size
+            c, s = math.cos(obstacle.angle), math.sin(obstacle.angle)
+            corners = np.array([[-w, -h], [w, -h], [w, h], [-w, h], [-w, -h]]) * 0.5
+            return corners @ np.array([[c, s], [-s, c]]) + np.asarray(obstacle.center)
+        case "circle":
+            phi = np.linspace(0.0, 2 * math.pi, 49)
+            r = obstacle.radius
+            return np.asarray(obstacle.center) + r * np.column_stack([np.cos(phi), np.sin(phi)])
+        case "segment":
+            return np.array([obstacle.a, obstacle.b], dtype=float)
+        case _:
+            pts = np.asarray(obstacle.points, dtype=float)
+            return np.vstack([pts, pts[:1]])
 
 
 def frame_pose(result: Result, index: int) -> tuple[float, float, float, float]:

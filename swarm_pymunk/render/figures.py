@@ -172,7 +172,7 @@ def final_figure(result: Result, *, dpi: float = 110.0, trajectories: bool = Tru
     fig, _ = new_figure(*frame.size, max(dpi, MIN_WIDTH_PX / frame.size[0]))
     ax = fig.add_axes(frame.rect)
     _draw_targets(ax, shapes, shape_indices(result), end, result)
-    _draw_world(ax, scenario)
+    _draw_world(ax, scenario, float(result.times[-1]) if len(result.times) else 0.0)
     _draw_paths(ax, result, end, trajectories)
     _draw_graph(ax, result, end)
     _draw_rings(ax, result, end)
@@ -424,7 +424,7 @@ def _titles(fig: Figure, result: Result, end: _End, frame: _Frame) -> None:
     fig.text(x, 1 - 0.36 / fig_h, sub, fontsize=8.5, color="0.25", va="top")
 
 
-def _draw_world(ax: Axes, scenario: Scenario) -> None:
+def _draw_world(ax: Axes, scenario: Scenario, end: float = 0.0) -> None:
     """Obstacles and arena walls in grey."""
     import matplotlib.patches as mpatches
 
@@ -443,8 +443,10 @@ def _draw_world(ax: Axes, scenario: Scenario) -> None:
                     zorder=1,
                 )
             )
+    from swarm_pymunk.shapes.build import obstacle_at
+
     for ob in scenario.obstacles:
-        _draw_obstacle(ax, ob)
+        _draw_obstacle(ax, obstacle_at(ob, end))  # a moving one where it is at the end
 
 
 def _draw_obstacle(ax: Axes, ob: Obstacle) -> None:

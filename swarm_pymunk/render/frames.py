@@ -16,6 +16,7 @@ import numpy as np
 
 from swarm_pymunk.render.data import (
     ShapeCache,
+    obstacle_outline,
     ring_radius,
     robot_headings,
     robot_radii,
@@ -169,9 +170,7 @@ class FrameRenderer:
         k = int(shape_index)
         if k not in self._static:
             s, band = self.style, self.layout.band
-            shape = self.shapes[k] if {"boundary", "heatmap"} & self.show else None
-            if self.shapes.moving(k):  # drawn in each frame, where that frame's pose puts it
-                shape = None
+            shape = self.shapes.still(k) if {"boundary", "heatmap"} & self.show else None
             rgbx = np.full((*self.size[::-1], 4), 255, dtype=np.uint8)
             rgbx[band:, :, :3] = static_layer(self.view, self.result.scenario, shape, self.show, s)
             if band:
@@ -204,9 +203,7 @@ class FrameRenderer:
             self._trails.draw(k)
         alive, dist = self._draw_moving(k, si)
         self.canvas.draw(self._over[si])
-        if "boundary" in self.show and self.shapes.moving(si):
-            shape = self.shapes.at_frame(si, self.result, k)
-            self.canvas.draw(boundary_layer(self.canvas, self.view, self.style, shape))
+        draw_what_moves(self, k, si)
         if self.hud is not None:  # last: whatever spilt over the plot's top edge goes
             self.hud.draw(self.canvas, self._static[si], self._hud_state(k, si, alive, dist))
         self._shown = k
@@ -257,15 +254,30 @@ class FrameRenderer:
         return HudState(
             t=float(self.times[k]),
             alive=int(alive.sum()),
-            phi=pick(
-                "phi_S",
-                lambda: float(np.sum(self.shapes.at_frame(si, self.result, k).value(q) ** 2)),
-            ),
+            phi=pick("phi_S", lambda: float(np.sum(self.shapes[si].value(q) ** 2))),
             error_max=pick("boundary_error_max", lambda: float(d.max()) if d.size else nan),
             error_mean=pick("boundary_error_mean", lambda: float(d.mean()) if d.size else nan),
             on=int(np.sum(d <= self.tolerance)),
             target=si,
         )
+
+
+def draw_what_moves(renderer: FrameRenderer, k: int, si: int) -> None:
+    """A moving target's ∂S where saved frame k's pose puts it, and the moving obstacles."""
+    r = renderer
+    if "boundary" in r.show and r.shapes.moving(si):
+        shape = r.shapes.at_frame(si, r.result, k)
+        r.canvas.draw(boundary_layer(r.canvas, r.view, r.style, shape))
+    if "obstacles" not in r.show:
+        return
+    from swarm_pymunk.shapes.build import obstacle_at
+
+    t = float(r.times[k])
+    for ob in r.result.scenario.obstacles:
+        if ob.motion is not None:
+            line = r.view.to_pixel(obstacle_outline(obstacle_at(ob, t)))
+            colour = np.asarray(r.style.obstacle_edge, np.float32)
+            r.canvas.draw(r.canvas.strokes(line[:-1], line[1:], 2.5, colour, 1.0))
 
 
 def robot_colours(renderer: FrameRenderer, ids: np.ndarray, dist: np.ndarray) -> np.ndarray:

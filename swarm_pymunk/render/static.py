@@ -107,7 +107,8 @@ def static_layer(
     if "obstacles" in show:
         _draw_arena(ax, scenario, style)
         for obstacle in scenario.obstacles:
-            _draw_obstacle(ax, obstacle, style, view.scale * pt)
+            if obstacle.motion is None:  # a moving one is drawn in each frame
+                _draw_obstacle(ax, obstacle, style, view.scale * pt)
     if shape is not None and "boundary" in show:
         colour = np.asarray(style.boundary) / 255.0
         for line in boundary_lines(shape):

@@ -101,6 +101,7 @@ class Loop:
         self.removed = not state.alive.all()  # a robot was removed (cache of state.alive)
         self._nearest = math.inf  # the last frame's nearest pair distance, m
         self._cells: np.ndarray | None = None  # the cell order of its search
+        self.movers = None  # moving obstacles (`run.movers`), set by the run's wiring
 
     @property
     def t(self) -> float:
@@ -116,6 +117,8 @@ class Loop:
                 raise KeyboardInterrupt
             self.step = step
             t = clock.time(step)
+            if self.movers is not None:
+                self.movers.at(t)
             control, record = clock.control_due(step), clock.record_due(step)
             state = self.state
             if control or record or every_step or timeline.event_due(t):
@@ -128,6 +131,8 @@ class Loop:
             self.force = actuation.apply(world, state, state.held)
             if record:
                 self.recorder.append(self.frame(state, command))
+            if self.movers is not None:
+                self.movers.push(world)
             world.step()
             self.depth = max(self.depth, world.contact_depth())
             if progress is not None:

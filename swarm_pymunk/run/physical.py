@@ -61,12 +61,17 @@ def world_records(
         collision_slop=phys.collision_slop,
         collisions=phys.collisions,
     )
-    return bodies, statics_of(scenario), physics
+    return bodies, statics_of(scenario, moving=False), physics
 
 
-def statics_of(scenario: Scenario) -> list[Static]:
-    """The scenario's obstacles, in file order, then its arena walls (if any)."""
-    statics = [obstacle_static(ob) for ob in scenario.obstacles]
+def statics_of(scenario: Scenario, *, moving: bool = True) -> list[Static]:
+    """The scenario's obstacles, in file order, then its arena walls (if any).
+
+    `moving`: include the obstacles that move, where they are written (the start's overlap
+    check); the world makes those kinematic bodies of their own (`run.movers`).
+    """
+    obstacles = [ob for ob in scenario.obstacles if moving or ob.motion is None]
+    statics = [obstacle_static(ob) for ob in obstacles]
     if scenario.arena is not None:
         statics += wall_statics(scenario.arena)
     return statics

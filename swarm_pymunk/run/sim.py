@@ -37,6 +37,7 @@ from swarm_pymunk.robots.actuation import make_actuation
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.interrupts import GracefulStop
 from swarm_pymunk.run.loop import BlowUp, Loop
+from swarm_pymunk.run.movers import MovingObstacles
 from swarm_pymunk.run.outcome import not_started_result, run_result
 from swarm_pymunk.run.physical import world_records
 from swarm_pymunk.run.recorder import FrameSink, MemoryRecorder, StreamRecorder, scenario_tracks
@@ -116,6 +117,9 @@ def wire(
     )
     state = initial_state(setup.start, actuation.width)
     engine = (world or make_world)(scenario, setup)
+    movers = MovingObstacles.of(scenario, compiled=compiled)
+    if movers is not None:  # kinematic bodies of their own, moved every step
+        engine.add_kinematic(movers.bodies)  # type: ignore[attr-defined]
     if any(scenario.robots.velocity):  # every robot starts moving (`robots.velocity`)
         state = state.evolve(v=np.tile(np.asarray(scenario.robots.velocity, dtype=float), (n, 1)))
         engine.write_velocities(state.v)
@@ -123,7 +127,7 @@ def wire(
         state,
         clock,
         engine,
-        control_law(scenario, setup, compiled=compiled),
+        control_law(scenario, setup, compiled=compiled, movers=movers),
         actuation,
         setup.shapes,
         timeline,
@@ -131,10 +135,13 @@ def wire(
         scenario.physics.max_speed,
         targets,
     )
+    loop.movers = movers
     return Run(scenario, setup, loop)
 
 
-def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlLaw:
+def control_law(
+    scenario: Scenario, setup: Setup, *, compiled: bool, movers: MovingObstacles | None = None
+) -> ControlLaw:
     """Eq. 3 of a prepared run: pair forces, sensed obstacles, localisation and delay.
 
     `compiled`: the numba twins (else the numpy references), read once from
@@ -148,7 +155,7 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
     if control.obstacle is not None:
         obstacles = make_obstacle_forces(
             ObstacleLaw.from_spec(control.obstacle),
-            Surfaces.from_scenario(scenario.obstacles, scenario.arena),
+            Surfaces.from_scenario(still(scenario), scenario.arena),
             compiled,
         )
     own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
@@ -161,7 +168,13 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
         sensing.delay,
         steering=steering(scenario, compiled=compiled),
         feedforward=control.feedforward,
+        movers=movers,
     )
+
+
+def still(scenario: Scenario) -> list[object]:
+    """The obstacles that do not move (the moving ones are sensed by `run.movers`)."""
+    return [ob for ob in scenario.obstacles if ob.motion is None]
 
 
 def steering(scenario: Scenario, *, compiled: bool) -> Steering | None:
@@ -169,7 +182,7 @@ def steering(scenario: Scenario, *, compiled: bool) -> Steering | None:
     spec = scenario.control.obstacle
     if spec is None or spec.steer is None:
         return None
-    surfaces = Surfaces.from_scenario(scenario.obstacles, scenario.arena)
+    surfaces = Surfaces.from_scenario(still(scenario), scenario.arena)
     return Steering(SteerParams.from_spec(spec), surfaces, compiled, scenario.sensing.delay)
 
 

@@ -8,6 +8,7 @@ for `shape`, the switch for a `schedule` entry). The maths is `shapes.motion`.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 from pydantic import Field, field_validator
@@ -30,11 +31,27 @@ class LinearMotion(Model):
 
     kind: Literal["linear"]
     velocity: Vec2 = Field((0.0, 0.0), description="Velocity v of the offset, [vx, vy] m/s.")
+    speed: NonNegativeFloat | None = Field(
+        None,
+        description="‖v‖, m/s, along `velocity`'s direction (+x when it is zero); null: "
+        "`velocity` as written. A study's factor: sweeps and the atlas vary it alone.",
+    )
     angular_velocity: Rate = Field(0.0, description="ω, rad/s (counter-clockwise positive).")
     pivot: Vec2 | None = Field(
         None, description="Centre c of the rotation and scaling, m; default: the shape's centre."
     )
     scale_rate: Rate = Field(0.0, description="r, 1/s: the scale is exp(r t).")
+
+    @property
+    def resolved_velocity(self) -> tuple[float, float]:
+        """V, m/s: `velocity`, rescaled to `speed` when that is given."""
+        vx, vy = self.velocity
+        if self.speed is None:
+            return (vx, vy)
+        norm = math.hypot(vx, vy)
+        if norm == 0.0:
+            return (self.speed, 0.0)
+        return (self.speed * vx / norm, self.speed * vy / norm)
 
 
 class Waypoint(Model):

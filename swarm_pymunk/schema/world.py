@@ -21,13 +21,41 @@ from swarm_pymunk.schema.common import (
 from swarm_pymunk.schema.limits import (
     MaxSpeed,
 )
+from swarm_pymunk.schema.motion import LinearMotion, WaypointMotion
 from swarm_pymunk.schema.shapes import ShapeSpec
 
 # ---------------------------------------------------------------- world
 
+RigidMotion = Annotated[LinearMotion | WaypointMotion, Field(discriminator="kind")]
 
-class BoxObstacle(Model):
-    """A static axis-aligned (or rotated) box."""
+
+class _Movable(Model):
+    """An obstacle that may move: a kinematic body carried by a rigid motion."""
+
+    motion: RigidMotion | None = Field(
+        None,
+        description="How the obstacle moves and turns (linear or waypoints, about its centre; "
+        "no scaling): a kinematic body that pushes the robots it meets; null = static.",
+    )
+
+    @field_validator("motion")
+    @classmethod
+    def _rigid(cls, motion: LinearMotion | WaypointMotion | None) -> object:
+        if isinstance(motion, LinearMotion) and motion.scale_rate != 0.0:
+            raise ValueError(
+                f"scale_rate: expected 0 (an obstacle is rigid), got {motion.scale_rate}"
+            )
+        if isinstance(motion, WaypointMotion):
+            for k, point in enumerate(motion.points):
+                if point.scale != 1.0:
+                    raise ValueError(
+                        f"points.{k}.scale: expected 1 (an obstacle is rigid), got {point.scale}"
+                    )
+        return motion
+
+
+class BoxObstacle(_Movable):
+    """An axis-aligned (or rotated) box."""
 
     kind: Literal["box"]
     center: Vec2 = Field(description="Centre, m.")
@@ -37,8 +65,8 @@ class BoxObstacle(Model):
     elasticity: Fraction = Field(0.0, description="Elasticity.")
 
 
-class CircleObstacle(Model):
-    """A static disc."""
+class CircleObstacle(_Movable):
+    """A disc."""
 
     kind: Literal["circle"]
     center: Vec2 = Field(description="Centre, m.")
@@ -47,8 +75,8 @@ class CircleObstacle(Model):
     elasticity: Fraction = Field(0.0, description="Elasticity.")
 
 
-class SegmentObstacle(Model):
-    """A static thick segment (a wall)."""
+class SegmentObstacle(_Movable):
+    """A thick segment (a wall)."""
 
     kind: Literal["segment"]
     a: Vec2 = Field(description="First end, m.")
@@ -58,8 +86,8 @@ class SegmentObstacle(Model):
     elasticity: Fraction = Field(0.0, description="Elasticity.")
 
 
-class PolygonObstacle(Model):
-    """A static convex polygon (pymunk takes the convex hull of the points)."""
+class PolygonObstacle(_Movable):
+    """A convex polygon (pymunk takes the convex hull of the points)."""
 
     kind: Literal["polygon"]
     points: list[Vec2] = Field(min_length=3, description="Vertices, m.")

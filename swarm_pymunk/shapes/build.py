@@ -114,6 +114,30 @@ def _follow(i: int, obstacles: Sequence[Any], path: str) -> Path_:
     return make_path(motion, obstacle_centre(obstacles[i]))
 
 
+def obstacle_at(obstacle: Any, t: float) -> Any:
+    """The obstacle block where its motion puts it at run time t, s (a static one as it is)."""
+    if obstacle.motion is None:
+        return obstacle
+    frame = make_path(obstacle.motion, obstacle_centre(obstacle)).frame(float(t))
+    c, s = float(np.cos(frame.angle)), float(np.sin(frame.angle))
+    pivot, shift = frame.pivot, frame.offset
+
+    def move(p: Any) -> tuple[float, float]:
+        x, y = float(p[0]) - pivot[0], float(p[1]) - pivot[1]
+        return (pivot[0] + shift[0] + c * x - s * y, pivot[1] + shift[1] + s * x + c * y)
+
+    update: dict[str, Any] = {"motion": None}
+    if hasattr(obstacle, "center"):
+        update["center"] = move(obstacle.center)
+        if hasattr(obstacle, "angle"):
+            update["angle"] = obstacle.angle + frame.angle
+    elif hasattr(obstacle, "a"):
+        update["a"], update["b"] = move(obstacle.a), move(obstacle.b)
+    else:
+        update["points"] = [move(p) for p in obstacle.points]
+    return obstacle.model_copy(update=update)
+
+
 def obstacle_centre(obstacle: Any) -> np.ndarray:
     """The centre of an obstacle block (2,), m (a segment's middle, a polygon's vertex mean)."""
     if hasattr(obstacle, "center"):

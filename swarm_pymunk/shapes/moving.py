@@ -11,6 +11,8 @@ similarity scales every distance by σ). A static shape's `at(t)` is the shape i
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from swarm_pymunk.shapes.base import Bounds, Shape
@@ -161,6 +163,33 @@ def at_pose(shape: Shape, pose: tuple[float, float, float, float]) -> Shape:
     zero = np.zeros(2)
     frame = Frame(shape.path.pivot, np.array([x, y], dtype=float), angle, scale, zero, zero)
     return Posed(shape.inner, frame)
+
+
+def scale_extremes(shape: Shape, duration: float) -> list[tuple[str, Shape]]:
+    """The target at its smallest and its largest scale over `duration` s, each with a label.
+
+    A static or rigidly moving target is itself once, labelled ''; capacity and curvature
+    scale with σ (lengths by σ, N_max by about σ), so a growing or shrinking target is
+    judged at both ends.
+    """
+    if not isinstance(shape, MovingShape):
+        return [("", shape)]
+    frames = [shape.path.frame(float(t)) for t in shape.path.knots(duration)]
+    scales = [f.scale for f in frames]
+    lo, hi = int(np.argmin(scales)), int(np.argmax(scales))
+    if math.isclose(scales[lo], scales[hi], rel_tol=1e-9):
+        return [("", shape)]
+    times = shape.path.knots(duration)
+    return [
+        (
+            f" (smallest, σ = {scales[lo]:.3g} at t = {times[lo]:.3g} s)",
+            Posed(shape.inner, frames[lo]),
+        ),
+        (
+            f" (largest, σ = {scales[hi]:.3g} at t = {times[hi]:.3g} s)",
+            Posed(shape.inner, frames[hi]),
+        ),
+    ]
 
 
 def lag_of(shape: Shape, q: np.ndarray, distance: np.ndarray) -> float:

@@ -147,7 +147,8 @@ def make_path(spec: LinearMotion | WaypointMotion, centre: np.ndarray) -> Path:
     """The path of a `linear` or `waypoints` block; `centre` is the default pivot (2,), m."""
     pivot = np.asarray(spec.pivot if spec.pivot is not None else centre, dtype=float)
     if isinstance(spec, LinearMotion):
-        return LinearPath(pivot, np.asarray(spec.velocity), spec.angular_velocity, spec.scale_rate)
+        velocity = np.asarray(spec.resolved_velocity, dtype=float)
+        return LinearPath(pivot, velocity, spec.angular_velocity, spec.scale_rate)
     times = np.array([p.t for p in spec.points])
     poses = np.array([[*p.offset, p.angle, math.log(p.scale)] for p in spec.points])
     return WaypointPath(times, poses, pivot, spec.interpolation == "cubic", spec.repeat)
