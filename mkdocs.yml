@@ -52,6 +52,7 @@ nav:
       - Command line: cli.md
       - Python API and result files: results.md
       - Shapes: shapes.md
+      - Moving boundaries: moving.md
       - Videos and figures: render.md
       - Sweeps: sweeps.md
       - Atlas: atlas.md

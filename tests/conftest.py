@@ -94,6 +94,7 @@ SCENARIO_FILES: dict[str, float | None] = {
     "moving/circle-translating.yaml": 40.0,  # of 80 s
     "moving/rotating-star.yaml": 40.0,  # of 60 s; on the turning star from ~15 s
     "moving/growing-superellipse.yaml": 30.0,  # of 60 s
+    "moving/escort.yaml": 40.0,  # of 150 s; the box starts moving at 20 s
     "moving/morph.yaml": 60.0,  # of 90 s; blends at 25-35 s (circle -> star) and from 55 s
 }
 """Every shipped scenario (path relative to scenarios/) -> the duration, s, its regression

@@ -87,19 +87,36 @@ class ShapeCache:
         return shapes[min(max(int(k), 0), len(shapes) - 1)]
 
     def moving(self, k: int) -> bool:
-        """Target k moves (its ∂S is drawn where each frame's recorded pose puts it)."""
+        """Target k moves or morphs in (its ∂S is drawn where it is in each frame)."""
         from swarm_pymunk.shapes.moving import MovingShape
 
-        return isinstance(self[k], MovingShape)
+        k = min(max(int(k), 0), len(self.all()) - 1)
+        blend = self._scenario.schedule[k - 1].blend if k > 0 else 0.0
+        return isinstance(self[k], MovingShape) or blend > 0
 
     def still(self, k: int) -> Shape | None:
         """Target k if it does not move (drawn once, in the background), else None."""
         return None if self.moving(k) else self[k]
 
     def at_frame(self, k: int, result: Result, index: int) -> Shape:
-        """Target k where saved frame `index` of `result` recorded it (static: as it is)."""
-        from swarm_pymunk.shapes.moving import at_pose
+        """Target k as it was at saved frame `index` of `result` (static: as it is).
 
+        A moving target at the frame's recorded pose; during a blend, the blend of the two
+        targets at that time (each on its own motion clock, from the run's switch times).
+        """
+        from swarm_pymunk.run.targets import Targets
+        from swarm_pymunk.shapes.moving import Blend, at_pose
+
+        if not self.moving(k):
+            return self[k]
+        t = float(result.times[index])
+        targets = Targets.of(self._scenario, self.all())
+        for event in result.events:
+            if event.get("kind") == "schedule":
+                targets.since(int(event["shape_index"]), float(event["t"]))
+        shape = targets.at(min(max(int(k), 0), len(self.all()) - 1), t)
+        if isinstance(shape, Blend) or not frame_pose_recorded(result, index):
+            return shape  # a blend, or a result without recorded poses: from the paths
         return at_pose(self[k], frame_pose(result, index))
 
     def swept_bounds(self, result: Result) -> list[Box]:
@@ -132,6 +149,12 @@ def obstacle_outline(obstacle: Obstacle) -> np.ndarray:
         case _:
             pts = np.asarray(obstacle.points, dtype=float)
             return np.vstack([pts, pts[:1]])
+
+
+def frame_pose_recorded(result: Result, index: int) -> bool:
+    """The result recorded the target's pose at saved frame `index`."""
+    series = result.series or {}
+    return "shape_x" in series and len(series["shape_x"]) > index
 
 
 def frame_pose(result: Result, index: int) -> tuple[float, float, float, float]:
