@@ -153,3 +153,24 @@ def test_without_feedforward_a_robot_trails_a_translating_circle_by_c_v_over_2k(
     assert np.allclose(direction, -v / np.hypot(*v), atol=1e-3)  # on the trailing side
     assert abs(result.series["tracking_lag"][-1] - expected) < 0.05 * expected
     assert abs(result.metrics["boundary_error_max"] - expected) < 0.05 * expected
+
+
+def test_a_moving_run_is_deterministic_and_its_backends_agree():
+    """The same moving scenario and seed twice: bit-identical; the numpy reference: equal up
+    to rounding (feed-forward, a turning and growing target, a moving sensed obstacle)."""
+    spec = star(0.05, duration=6.0).model_dump(mode="json")
+    spec["shape"]["motion"]["scale_rate"] = 0.01
+    spec["control"]["interactions"].append({"kind": "obstacle", "range": 0.8})
+    spec["obstacles"] = [
+        {
+            "kind": "circle",
+            "center": [0.0, 4.0],
+            "radius": 0.4,
+            "motion": {"kind": "linear", "velocity": [0.1, -0.2]},
+        }
+    ]
+    a, b = (simulate(Scenario.model_validate(spec)) for _ in range(2))
+    assert a.status == "completed" and np.array_equal(a.positions, b.positions)
+    spec["control"]["backend"] = "numpy"
+    c = simulate(Scenario.model_validate(spec))
+    assert np.allclose(a.positions, c.positions, atol=1e-9)
