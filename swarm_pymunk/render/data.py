@@ -110,10 +110,7 @@ class ShapeCache:
         if not self.moving(k):
             return self[k]
         t = float(result.times[index])
-        targets = Targets.of(self._scenario, self.all())
-        for event in result.events:
-            if event.get("kind") == "schedule":
-                targets.since(int(event["shape_index"]), float(event["t"]))
+        targets = Targets.replay(self._scenario, self.all(), result.events)
         shape = targets.at(min(max(int(k), 0), len(self.all()) - 1), t)
         if isinstance(shape, Blend) or not frame_pose_recorded(result, index):
             return shape  # a blend, or a result without recorded poses: from the paths

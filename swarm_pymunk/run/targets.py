@@ -36,6 +36,15 @@ class Targets:
         """The targets of a scenario (its schedule's `blend` times)."""
         return cls(shapes, [0.0] + [entry.blend for entry in scenario.schedule])
 
+    @classmethod
+    def replay(cls, scenario: Scenario, shapes: list[Shape], events: list[dict]) -> Targets:
+        """The targets of a finished run, its switch times read from its event log."""
+        targets = cls.of(scenario, shapes)
+        for event in events:
+            if event.get("kind") == "schedule":
+                targets.since(int(event["shape_index"]), float(event["t"]))
+        return targets
+
     def since(self, target: int, t: float) -> float:
         """When `target` became the target, s (the first time it is asked for)."""
         return self._since.setdefault(target, t)

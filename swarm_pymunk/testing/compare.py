@@ -206,13 +206,16 @@ def _set_distances(pa: np.ndarray, pb: np.ndarray) -> tuple[float, float]:
 
 
 def active_shape(result: Result) -> Shape:
-    """The target shape at the end of the run (the schedule's last active entry)."""
+    """The target at the end of the run (the schedule's last active entry), where it is then."""
+    from swarm_pymunk.run.targets import Targets
     from swarm_pymunk.shapes.build import scenario_shapes
 
     shapes = scenario_shapes(result.scenario)
     idx = result.series.get("shape_index")
     k = int(np.asarray(idx)[-1]) if idx is not None and len(idx) else 0
-    return shapes[min(max(k, 0), len(shapes) - 1)]
+    k = min(max(k, 0), len(shapes) - 1)
+    end = float(result.times[-1]) if len(result.times) else 0.0
+    return Targets.replay(result.scenario, shapes, result.events).at(k, end)
 
 
 def final_boundary_distance(result: Result) -> tuple[np.ndarray, np.ndarray]:
