@@ -236,7 +236,7 @@ class Loop:
             contacts=sum(self.world.contacts.values()),
             target=state.target,
             penetration=depth,
-            pose=pose(shape.motion_frame),
+            pose=pose(shape.pose_frame),
             lag=lag_of(shape, qa, distance),
         )
         return Frame(state.t, q, v, alive, self.force, state.theta, series)

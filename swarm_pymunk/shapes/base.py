@@ -14,6 +14,7 @@ import numpy as np
 
 if TYPE_CHECKING:
     from swarm_pymunk.shapes.distance import BoundaryCurves
+    from swarm_pymunk.shapes.motion import Frame
 
 Bounds = tuple[float, float, float, float]
 """An axis-aligned box (x0, y0, x1, y1), metres."""
@@ -31,6 +32,11 @@ class Shape(ABC):
     def at(self, t: float) -> Shape:
         """The shape at motion time t, s (a static shape is the same at every time)."""
         return self
+
+    @property
+    def pose_frame(self) -> Frame | None:
+        """The pose recorded for this target (its `motion_frame`; a blend: the next's)."""
+        return self.motion_frame
 
     @abstractmethod
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -141,6 +141,11 @@ class Blend(Shape):
     def __init__(self, a: Shape, b: Shape, beta: float):
         self.a, self.b, self.beta = a, b, float(beta)
 
+    @property
+    def pose_frame(self) -> Frame | None:
+        """The next target's pose (the one recorded during the blend)."""
+        return self.b.motion_frame
+
     def evaluate(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """S (N,) and ∇s (N, 2) of the blend at q (N, 2)."""
         sa, ga = self.a.evaluate(q)
