@@ -1,11 +1,12 @@
 # yaml-language-server: $schema=../../renders/scenario.schema.json
-# A circle of radius 3 m drifting at 0.1 m/s (a slick, a vehicle): 16 real point robots
+# A circle of radius 3 m drifting at 0.04 m/s (a slick, a vehicle): 16 real point robots
 # (contact, the TurtleBot-like drive: top speed 0.22 m/s) with repulsion follow its boundary.
 # The paper's law (control.feedforward: false) sees only the current s(q, t): in steady state
-# every robot trails the moving boundary by c (V·n) / (2 k_s) along its normal n, 5 cm at the
+# every robot trails the moving boundary by c (V·n) / (2 k_s) along its normal n, 2 cm at the
 # trailing point here (docs/moving.md derives it); set control.feedforward: true to remove it.
-# `swarm-pymunk atlas` of this file with shape.motion.velocity as a factor finds the speed at
-# which the law loses the boundary (docs/moving.md shows it).
+#   swarm-pymunk atlas scenarios/moving/circle-translating.yaml --quick --only speed
+# varies shape.motion.speed and finds the speed at which the law loses the boundary
+# (docs/moving.md shows it).
 name: circle-translating
 seed: 4
 duration: 80.0
@@ -23,7 +24,7 @@ shape:
   kind: circle
   center: [0.0, 0.0]
   radius: 3.0
-  motion: {kind: linear, velocity: [0.1, 0.0]}
+  motion: {kind: linear, velocity: [0.04, 0.0]}
 record: {every: 0.2}
 metrics: {tolerance: 0.1, speed_tolerance: 0.15}
 render: {speed: 4.0, trails: 10.0}

@@ -9,42 +9,42 @@ status: completed
 robots: 16
 removed: []
 metrics:
-  boundary_error_max: 0.1428181395
-  boundary_error_mean: 0.07312837891
+  boundary_error_max: 0.02695482885
+  boundary_error_mean: 0.01235838351
   contacts: 0
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
-  converged_time: null
-  coverage: 0.4378051016
+  converged_time: 39.4
+  coverage: 0.7799988807
   edges_kept: null
-  energy_final: 0.3245966621
-  energy_increase_max: 33.05232807
+  energy_final: 0.01370722746
+  energy_increase_max: 0.02343243256
   exploration_kicks: 0
   final_time: 40.0
   max_edge_length: null
   max_penetration: 0.0
-  min_separation: 0.4908369864
+  min_separation: 0.4958822598
   n_alive: 16
   obstacle_clips: 0
-  on_boundary_fraction: 0.625
-  phi_S: 0.1114763543
+  on_boundary_fraction: 1.0
+  phi_S: 0.003465783539
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.8846780125
+  spacing_cv: 0.3957267915
 positions:
-- [6.934229, 0.307323]
-- [3.098996, -2.884914]
-- [2.044058, -2.387747]
-- [2.532293, -2.677191]
-- [1.170087, 1.186716]
-- [5.706114, -2.433263]
-- [2.886998, 2.806567]
-- [0.890104, 0.102356]
-- [2.193377, 2.431063]
-- [1.626051, -2.003685]
-- [0.898734, -0.509369]
-- [1.798281, 2.089298]
-- [1.054999, -1.063139]
-- [1.448535, 1.698048]
-- [0.98252, 0.716355]
-- [1.294562, -1.554007]
+- [4.577074, 0.132485]
+- [3.255791, -2.488481]
+- [1.654252, -2.999282]
+- [2.654835, -2.80103]
+- [-0.4823, 2.193089]
+- [4.287942, -1.291228]
+- [2.770291, 2.753945]
+- [-1.368099, 0.555658]
+- [1.30464, 2.987537]
+- [1.026814, -2.948756]
+- [-1.102523, -1.34325]
+- [-0.012238, 2.539613]
+- [-0.814236, -1.807785]
+- [0.59909, 2.831299]
+- [-0.947047, 1.635546]
+- [-0.177198, -2.43168]
