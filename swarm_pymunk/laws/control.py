@@ -103,6 +103,14 @@ class ControlLaw:
         v = np.asarray(v, dtype=float)
         return s, grad_s, shape_command(s, grad_s, v, self.shape_gain, self.damping)
 
+    def obstacle_term(self, q: np.ndarray, alive: np.ndarray) -> ObstacleTerm | None:
+        """The sensed push of static and moving obstacles at q (N, 2), or None without it."""
+        obstacle = self.obstacles.term(q, alive) if self.obstacles is not None else None
+        moving = self.movers.term(q, alive) if self.movers is not None else None
+        if moving is None:
+            return obstacle
+        return moving if obstacle is None else obstacle.plus(moving)
+
     def command(
         self,
         q: np.ndarray,
@@ -118,14 +126,9 @@ class ControlLaw:
         s, grad_s, u = self.shape_and_damping(own, v, shape)
         terms = self.pairs.pair_terms(q, alive, tick, want_energy)
         sensed = terms.acceleration
-        obstacle = None
-        if self.obstacles is not None:
-            obstacle = self.obstacles.term(q, alive)
+        obstacle = self.obstacle_term(q, alive)
+        if obstacle is not None:
             sensed = sensed + obstacle.u
-        moving = self.movers.term(q, alive) if self.movers is not None else None
-        if moving is not None:  # moving obstacles, sensed like static ones
-            sensed = sensed + moving.u
-            obstacle = moving if obstacle is None else obstacle.plus(moving)
         u += self.delay.push(sensed)
         if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
             u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)

@@ -195,7 +195,7 @@ class Loop:
         shape = self.targets.at(state.target, state.t)
         if command is None:  # between ticks: sense again
             pairs = law.pairs.pair_terms(qc, alive, state.tick, want_energy=True)
-            obstacle = law.obstacles.term(qc, alive) if law.obstacles is not None else None
+            obstacle = law.obstacle_term(qc, alive)
         else:
             pairs, obstacle = command.pairs, command.obstacle
         if command is not None and command.target == state.target and command.exact:
