@@ -232,3 +232,41 @@ def test_a_shape_that_follows_an_obstacle_rides_on_it():
     assert result.status == "completed"
     assert np.allclose(result.series["shape_x"], 0.3 * result.times)
     assert np.allclose(result.series["shape_y"], 0.1 * result.times)
+
+
+def test_the_pictures_place_each_target_where_the_run_recorded_it():
+    """`render.data.ShapeCache.at_frame`: a translating circle at each frame's recorded
+    offset; during a blend the weighted field of the two targets at that time."""
+    from swarm_pymunk.render.data import ShapeCache
+    from swarm_pymunk.shapes.moving import Blend
+
+    spec = {
+        **BASE,
+        "duration": 4.0,
+        "arena": None,
+        "record": {"every": 0.5},
+        "shape": {
+            "kind": "circle",
+            "radius": 2.0,
+            "motion": {"kind": "linear", "velocity": [0.5, 0.0]},
+        },
+        "schedule": [{"at": 2.0, "blend": 1.0, "shape": {"kind": "circle", "radius": 3.0}}],
+    }
+    result = simulate(Scenario.model_validate(spec))
+    shapes = ShapeCache(result.scenario)
+    idx = np.asarray(result.series["shape_index"], dtype=int)
+    for k, t in enumerate(result.times):
+        shape = shapes.at_frame(int(idx[k]), result, k)
+        if t < 2.0:  # the moving circle, centred at the offset 0.5 t
+            far = np.array([[0.5 * t + 2.0, 0.0], [0.5 * t, -2.0]])
+            assert np.allclose(shape.distance(far), 0.0, atol=1e-6)
+        elif t < 3.0:  # the blend: (1 − β) s_moving + β s_static
+            assert isinstance(shape, Blend)
+            x = (t - 2.0) / 1.0
+            assert shape.beta == pytest.approx(x * x * (3 - 2 * x))
+            q = np.array([[0.3, 0.4]])
+            moved = np.hypot(0.3 - 0.5 * t, 0.4) - 2.0
+            expected = (1 - shape.beta) * moved + shape.beta * (np.hypot(0.3, 0.4) - 3.0)
+            assert shape.value(q)[0] == pytest.approx(expected)
+        else:  # the static circle of radius 3
+            assert shape.distance(np.array([[3.0, 0.0]]))[0] == pytest.approx(0.0, abs=1e-9)
