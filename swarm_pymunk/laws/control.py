@@ -14,7 +14,7 @@ per run. q̂_i is robot i's own estimate of its position (q_i unless
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
@@ -24,6 +24,7 @@ from swarm_pymunk.laws.pairs import PairForces, PairTerms
 from swarm_pymunk.laws.tick_kernels import shape_command
 from swarm_pymunk.robots.limits import DelayLine, self_estimate
 from swarm_pymunk.shapes.base import Shape
+from swarm_pymunk.shapes.motion import feedforward
 
 if TYPE_CHECKING:
     from swarm_pymunk.laws.steering_forces import Steering
@@ -67,6 +68,9 @@ class ControlLaw:
         localisation: each robot's estimate of its own position (None: exact).
         delay: k ≥ 0, control ticks between sensing and acting.
         steering: the gyroscopic steering around sensed surfaces (`steering`), or None.
+        feedforward: add what the shape's known motion asks (`motion.feedforward`) when the
+            target moves (`control.feedforward`).
+        movers: the sensed push of moving obstacles (`run.movers`), or None.
     """
 
     def __init__(
@@ -78,6 +82,8 @@ class ControlLaw:
         localisation: Localisation | None = None,
         delay: int = 0,
         steering: Steering | None = None,
+        feedforward: bool = False,
+        movers: MovingTerm | None = None,
     ):
         self.shape_gain = float(shape_gain)
         self.damping = float(damping)
@@ -86,6 +92,8 @@ class ControlLaw:
         self.localisation = localisation
         self.delay = DelayLine(delay)
         self.steering = steering
+        self.feedforward = bool(feedforward)
+        self.movers = movers
 
     def shape_and_damping(
         self, q: np.ndarray, v: np.ndarray, shape: Shape
@@ -94,6 +102,14 @@ class ControlLaw:
         s, grad_s = shape.evaluate(q)
         v = np.asarray(v, dtype=float)
         return s, grad_s, shape_command(s, grad_s, v, self.shape_gain, self.damping)
+
+    def obstacle_term(self, q: np.ndarray, alive: np.ndarray) -> ObstacleTerm | None:
+        """The sensed push of static and moving obstacles at q (N, 2), or None without it."""
+        obstacle = self.obstacles.term(q, alive) if self.obstacles is not None else None
+        moving = self.movers.term(q, alive) if self.movers is not None else None
+        if moving is None:
+            return obstacle
+        return moving if obstacle is None else obstacle.plus(moving)
 
     def command(
         self,
@@ -110,16 +126,27 @@ class ControlLaw:
         s, grad_s, u = self.shape_and_damping(own, v, shape)
         terms = self.pairs.pair_terms(q, alive, tick, want_energy)
         sensed = terms.acceleration
-        obstacle = None
-        if self.obstacles is not None:
-            obstacle = self.obstacles.term(q, alive)
+        obstacle = self.obstacle_term(q, alive)
+        if obstacle is not None:
             sensed = sensed + obstacle.u
         u += self.delay.push(sensed)
         if self.steering is not None:  # F ⊥ v: turns the velocity, does no work
             u += self.steering.force(q, v, (-2.0 * self.shape_gain) * s[:, None] * grad_s, u)
+        frame = shape.motion_frame
+        if self.feedforward and frame is not None:  # the frame's motion, known as s is
+            term = (-2.0 * self.shape_gain) * s[:, None] * grad_s if frame.scale != 1.0 else None
+            u += feedforward(frame, own, v, self.damping, term)
         if not alive.all():
             u[~alive] = 0.0
         return ControlOutput(u, s, grad_s, terms, target, obstacle, own is q)
+
+
+class MovingTerm(Protocol):
+    """The sensed push of obstacles that move (`run.movers.MovingObstacles`)."""
+
+    def term(self, q: np.ndarray, alive: np.ndarray) -> ObstacleTerm | None:
+        """The push (N, 2), m/s², energy and clips, or None without the obstacle law."""
+        ...
 
 
 @dataclass(frozen=True, slots=True)

@@ -86,6 +86,82 @@ class ShapeCache:
         shapes = self.all()
         return shapes[min(max(int(k), 0), len(shapes) - 1)]
 
+    def moving(self, k: int) -> bool:
+        """Target k moves or morphs in (its ∂S is drawn where it is in each frame)."""
+        from swarm_pymunk.shapes.moving import MovingShape
+
+        k = min(max(int(k), 0), len(self.all()) - 1)
+        blend = self._scenario.schedule[k - 1].blend if k > 0 else 0.0
+        return isinstance(self[k], MovingShape) or blend > 0
+
+    def still(self, k: int) -> Shape | None:
+        """Target k if it does not move (drawn once, in the background), else None."""
+        return None if self.moving(k) else self[k]
+
+    def at_frame(self, k: int, result: Result, index: int) -> Shape:
+        """Target k as it was at saved frame `index` of `result` (static: as it is).
+
+        A moving target at the frame's recorded pose; during a blend, the blend of the two
+        targets at that time (each on its own motion clock, from the run's switch times).
+        """
+        from swarm_pymunk.run.targets import Targets
+        from swarm_pymunk.shapes.moving import Blend, at_pose
+
+        if not self.moving(k):
+            return self[k]
+        t = float(result.times[index])
+        targets = Targets.replay(self._scenario, self.all(), result.events)
+        shape = targets.at(min(max(int(k), 0), len(self.all()) - 1), t)
+        if isinstance(shape, Blend) or not frame_pose_recorded(result, index):
+            return shape  # a blend, or a result without recorded poses: from the paths
+        return at_pose(self[k], frame_pose(result, index))
+
+    def swept_bounds(self, result: Result) -> list[Box]:
+        """Each target's box, and for a moving one its box at 40 of its saved frames, m."""
+        boxes = [s.bounds for s in self.all()]
+        idx = shape_indices(result)
+        for k in range(len(self.all())):
+            frames = np.flatnonzero(idx == k) if self.moving(k) else ()
+            for i in frames[:: max(1, len(frames) // 40)] if len(frames) else ():
+                boxes.append(self.at_frame(k, result, int(i)).bounds)
+            if len(frames):
+                boxes.append(self.at_frame(k, result, int(frames[-1])).bounds)
+        return boxes
+
+
+def obstacle_outline(obstacle: Obstacle) -> np.ndarray:
+    """A closed outline (M, 2) of an obstacle block, m (a segment: its two ends)."""
+    match obstacle.kind:
+        case "box":
+            w, h = obstacle.size
+            c, s = math.cos(obstacle.angle), math.sin(obstacle.angle)
+            corners = np.array([[-w, -h], [w, -h], [w, h], [-w, h], [-w, -h]]) * 0.5
+            return corners @ np.array([[c, s], [-s, c]]) + np.asarray(obstacle.center)
+        case "circle":
+            phi = np.linspace(0.0, 2 * math.pi, 49)
+            r = obstacle.radius
+            return np.asarray(obstacle.center) + r * np.column_stack([np.cos(phi), np.sin(phi)])
+        case "segment":
+            return np.array([obstacle.a, obstacle.b], dtype=float)
+        case _:
+            pts = np.asarray(obstacle.points, dtype=float)
+            return np.vstack([pts, pts[:1]])
+
+
+def frame_pose_recorded(result: Result, index: int) -> bool:
+    """The result recorded the target's pose at saved frame `index`."""
+    series = result.series or {}
+    return "shape_x" in series and len(series["shape_x"]) > index
+
+
+def frame_pose(result: Result, index: int) -> tuple[float, float, float, float]:
+    """The target's recorded pose (a_x, a_y, θ, σ) at saved frame `index` (static: identity)."""
+    series = result.series or {}
+    names = ("shape_x", "shape_y", "shape_angle", "shape_scale")
+    if not all(name in series and len(series[name]) > index for name in names):
+        return (0.0, 0.0, 0.0, 1.0)
+    return tuple(float(series[name][index]) for name in names)  # type: ignore[return-value]
+
 
 def ring_radius(scenario: Scenario) -> float:
     """Radius of the circles drawn around robots (the `sensing` layer), m.
@@ -126,7 +202,7 @@ def scene_bounds(result: Result, shapes: ShapeCache) -> Box:
     to a dot.
     """
     scenario = result.scenario
-    target = union([s.bounds for s in shapes.all()])
+    target = union(shapes.swept_bounds(result))
     boxes = [target]
     if scenario.arena is not None:
         x0, y0, x1, y1 = scenario.arena.box

@@ -16,6 +16,7 @@ import numpy as np
 
 from swarm_pymunk.render.data import (
     ShapeCache,
+    obstacle_outline,
     ring_radius,
     robot_headings,
     robot_radii,
@@ -169,14 +170,14 @@ class FrameRenderer:
         k = int(shape_index)
         if k not in self._static:
             s, band = self.style, self.layout.band
-            shape = self.shapes[k] if {"boundary", "heatmap"} & self.show else None
+            shape = self.shapes.still(k) if {"boundary", "heatmap"} & self.show else None
             rgbx = np.full((*self.size[::-1], 4), 255, dtype=np.uint8)
             rgbx[band:, :, :3] = static_layer(self.view, self.result.scenario, shape, self.show, s)
             if band:
                 rgbx[: band - 1, :, :3] = s.hud_panel
                 rgbx[band - 1, :, :3] = s.hud_rule
             self._static[k] = rgbx
-            crowd = self.n > s.max_trails and "boundary" in self.show
+            crowd = self.n > s.max_trails and "boundary" in self.show and shape is not None
             self._over[k] = (
                 boundary_layer(self.canvas, self.view, s, shape) if crowd else Layer.empty()
             )
@@ -202,6 +203,7 @@ class FrameRenderer:
             self._trails.draw(k)
         alive, dist = self._draw_moving(k, si)
         self.canvas.draw(self._over[si])
+        draw_what_moves(self, k, si)
         if self.hud is not None:  # last: whatever spilt over the plot's top edge goes
             self.hud.draw(self.canvas, self._static[si], self._hud_state(k, si, alive, dist))
         self._shown = k
@@ -220,7 +222,7 @@ class FrameRenderer:
         alive = np.asarray(self.alive[k], dtype=bool) & np.isfinite(pos).all(axis=1)
         dist = np.full(self.n, np.nan)
         if alive.any():
-            dist[alive] = boundary_distance(self.shapes[si], pos[alive])
+            dist[alive] = boundary_distance(self.shapes.at_frame(si, self.result, k), pos[alive])
         c, v, s = self.canvas, self.view, self.style
         if "edges" in self.show:
             c.draw(edge_layer(c, v, s, pos, alive, self.edges, self.ranges))
@@ -258,6 +260,24 @@ class FrameRenderer:
             on=int(np.sum(d <= self.tolerance)),
             target=si,
         )
+
+
+def draw_what_moves(renderer: FrameRenderer, k: int, si: int) -> None:
+    """A moving target's ∂S where saved frame k's pose puts it, and the moving obstacles."""
+    r = renderer
+    if "boundary" in r.show and r.shapes.moving(si):
+        shape = r.shapes.at_frame(si, r.result, k)
+        r.canvas.draw(boundary_layer(r.canvas, r.view, r.style, shape))
+    if "obstacles" not in r.show:
+        return
+    from swarm_pymunk.shapes.build import obstacle_at
+
+    t = float(r.times[k])
+    for ob in r.result.scenario.obstacles:
+        if ob.motion is not None:
+            line = r.view.to_pixel(obstacle_outline(obstacle_at(ob, t)))
+            colour = np.asarray(r.style.obstacle_edge, np.float32)
+            r.canvas.draw(r.canvas.strokes(line[:-1], line[1:], 2.5, colour, 1.0))
 
 
 def robot_colours(renderer: FrameRenderer, ids: np.ndarray, dist: np.ndarray) -> np.ndarray:

@@ -29,8 +29,11 @@ from swarm_pymunk.robots.actuation import Actuation
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.recorder import Frame, FrameSink
 from swarm_pymunk.run.state import TickState
+from swarm_pymunk.run.targets import Targets
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.shapes.base import Shape, boundary_distance
+from swarm_pymunk.shapes.motion import pose
+from swarm_pymunk.shapes.moving import lag_of
 
 
 class BlowUp(RuntimeError):
@@ -63,6 +66,8 @@ class Loop:
         timeline: events, shape switches and exploration kicks.
         recorder: where frames go.
         blow_up_speed: a robot faster than this (m/s) ends the run (`physics.max_speed`).
+        targets: where each target is at a time (moving shapes, blends); default: `shapes`
+            as they are.
     """
 
     def __init__(
@@ -76,6 +81,7 @@ class Loop:
         timeline: Timeline,
         recorder: FrameSink,
         blow_up_speed: float,
+        targets: Targets | None = None,
     ):
         self.state = state
         self.clock = clock
@@ -83,6 +89,7 @@ class Loop:
         self.law = law
         self.actuation = actuation
         self.shapes = shapes
+        self.targets = targets if targets is not None else Targets(shapes)
         self.timeline = timeline
         self.recorder = recorder
         self.blow_up_speed = blow_up_speed
@@ -94,6 +101,7 @@ class Loop:
         self.removed = not state.alive.all()  # a robot was removed (cache of state.alive)
         self._nearest = math.inf  # the last frame's nearest pair distance, m
         self._cells: np.ndarray | None = None  # the cell order of its search
+        self.movers = None  # moving obstacles (`run.movers`), set by the run's wiring
 
     @property
     def t(self) -> float:
@@ -109,6 +117,8 @@ class Loop:
                 raise KeyboardInterrupt
             self.step = step
             t = clock.time(step)
+            if self.movers is not None:
+                self.movers.at(t)
             control, record = clock.control_due(step), clock.record_due(step)
             state = self.state
             if control or record or every_step or timeline.event_due(t):
@@ -121,6 +131,8 @@ class Loop:
             self.force = actuation.apply(world, state, state.held)
             if record:
                 self.recorder.append(self.frame(state, command))
+            if self.movers is not None:
+                self.movers.push(world)
             world.step()
             self.depth = max(self.depth, world.contact_depth())
             if progress is not None:
@@ -157,9 +169,8 @@ class Loop:
         check_state(state, self.blow_up_speed)
         state = self.timeline.switch_on_time(state)
         q, v = self.actuation.controlled(state)
-        command = self.law.command(
-            q, v, state.alive, state.tick, self.shapes[state.target], state.target, want_energy
-        )
+        shape = self.targets.at(state.target, state.t)
+        command = self.law.command(q, v, state.alive, state.tick, shape, state.target, want_energy)
         pairs, tally = command.pairs, self.tally
         if q is state.q:  # the pair search ran on the bodies: its nearest pair is theirs
             tally.min_separation = min(tally.min_separation, pairs.min_distance)
@@ -181,10 +192,10 @@ class Loop:
         """
         alive, law = state.alive, self.law
         qc, vc = self.actuation.controlled(state)
-        shape = self.shapes[state.target]
+        shape = self.targets.at(state.target, state.t)
         if command is None:  # between ticks: sense again
             pairs = law.pairs.pair_terms(qc, alive, state.tick, want_energy=True)
-            obstacle = law.obstacles.term(qc, alive) if law.obstacles is not None else None
+            obstacle = law.obstacle_term(qc, alive)
         else:
             pairs, obstacle = command.pairs, command.obstacle
         if command is not None and command.target == state.target and command.exact:
@@ -214,16 +225,19 @@ class Loop:
         self._nearest = nearest
         self.tally.min_separation = min(self.tally.min_separation, nearest)
         depth, self.depth = self.depth, 0.0
+        distance = boundary_distance(shape, qa)
         self.tally.max_penetration = max(self.tally.max_penetration, depth)
         series = frame_series(
             s=s,
-            distance=boundary_distance(shape, qa),
+            distance=distance,
             v=va,
             energy=e,
             min_distance=nearest,
             contacts=sum(self.world.contacts.values()),
             target=state.target,
             penetration=depth,
+            pose=pose(shape.pose_frame),
+            lag=lag_of(shape, qa, distance),
         )
         return Frame(state.t, q, v, alive, self.force, state.theta, series)
 

@@ -37,11 +37,13 @@ from swarm_pymunk.robots.actuation import make_actuation
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.interrupts import GracefulStop
 from swarm_pymunk.run.loop import BlowUp, Loop
+from swarm_pymunk.run.movers import MovingObstacles
 from swarm_pymunk.run.outcome import not_started_result, run_result
 from swarm_pymunk.run.physical import world_records
 from swarm_pymunk.run.recorder import FrameSink, MemoryRecorder, StreamRecorder, scenario_tracks
 from swarm_pymunk.run.setup import Run, Setup, prepare
 from swarm_pymunk.run.state import initial_state
+from swarm_pymunk.run.targets import Targets
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.shapes.base import boundary_distance
@@ -88,6 +90,7 @@ def wire(
     n = scenario.robots.count
     for shape in setup.shapes:  # sample each target's ∂S now, not inside the first frame
         shape.boundary_curves()
+    targets = Targets.of(scenario, setup.shapes)
     timeline = Timeline(
         scenario.events,
         scenario.schedule,
@@ -95,7 +98,7 @@ def wire(
         scenario.control_period,
         scenario.metrics.tolerance,
         scenario.metrics.speed_tolerance,
-        lambda target, q: boundary_distance(setup.shapes[target], q),
+        lambda target, q, t: boundary_distance(targets.at(target, t), q),
         rng,
     )
     clock = Clock.of(scenario)
@@ -112,21 +115,33 @@ def wire(
         setup.sensing_seed,
         compiled=compiled,
     )
+    state = initial_state(setup.start, actuation.width)
+    engine = (world or make_world)(scenario, setup)
+    movers = MovingObstacles.of(scenario, compiled=compiled)
+    if movers is not None:  # kinematic bodies of their own, moved every step
+        engine.add_kinematic(movers.bodies)  # type: ignore[attr-defined]
+    if any(scenario.robots.velocity):  # every robot starts moving (`robots.velocity`)
+        state = state.evolve(v=np.tile(np.asarray(scenario.robots.velocity, dtype=float), (n, 1)))
+        engine.write_velocities(state.v)
     loop = Loop(
-        initial_state(setup.start, actuation.width),
+        state,
         clock,
-        (world or make_world)(scenario, setup),
-        control_law(scenario, setup, compiled=compiled),
+        engine,
+        control_law(scenario, setup, compiled=compiled, movers=movers),
         actuation,
         setup.shapes,
         timeline,
         recorder,
         scenario.physics.max_speed,
+        targets,
     )
+    loop.movers = movers
     return Run(scenario, setup, loop)
 
 
-def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlLaw:
+def control_law(
+    scenario: Scenario, setup: Setup, *, compiled: bool, movers: MovingObstacles | None = None
+) -> ControlLaw:
     """Eq. 3 of a prepared run: pair forces, sensed obstacles, localisation and delay.
 
     `compiled`: the numba twins (else the numpy references), read once from
@@ -140,7 +155,7 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
     if control.obstacle is not None:
         obstacles = make_obstacle_forces(
             ObstacleLaw.from_spec(control.obstacle),
-            Surfaces.from_scenario(scenario.obstacles, scenario.arena),
+            Surfaces.from_scenario(still(scenario), scenario.arena),
             compiled,
         )
     own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
@@ -152,7 +167,14 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
         own,
         sensing.delay,
         steering=steering(scenario, compiled=compiled),
+        feedforward=control.feedforward,
+        movers=movers,
     )
+
+
+def still(scenario: Scenario) -> list[object]:
+    """The obstacles that do not move (the moving ones are sensed by `run.movers`)."""
+    return [ob for ob in scenario.obstacles if ob.motion is None]
 
 
 def steering(scenario: Scenario, *, compiled: bool) -> Steering | None:
@@ -160,7 +182,7 @@ def steering(scenario: Scenario, *, compiled: bool) -> Steering | None:
     spec = scenario.control.obstacle
     if spec is None or spec.steer is None:
         return None
-    surfaces = Surfaces.from_scenario(scenario.obstacles, scenario.arena)
+    surfaces = Surfaces.from_scenario(still(scenario), scenario.arena)
     return Steering(SteerParams.from_spec(spec), surfaces, compiled, scenario.sensing.delay)
 
 
