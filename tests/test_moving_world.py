@@ -111,6 +111,36 @@ BAD = {
         },
         "shape.shapes.0.motion",
     ),
+    "obstacle-leaves-the-arena": (
+        {
+            "obstacles": [
+                {
+                    "kind": "box",
+                    "center": [6.0, 6.0],
+                    "size": [1.0, 1.0],
+                    "motion": {"kind": "linear", "velocity": [1.0, 0.0]},
+                }
+            ]
+        },
+        "obstacles.0.motion",
+    ),
+    "start-inside-the-obstacle-at-t0": (
+        {
+            "robots": {"count": 1, "radius": 0.2, "start": {"kind": "positions", "xy": [[0, 0]]}},
+            "obstacles": [
+                {
+                    "kind": "circle",
+                    "center": [6.0, 6.0],
+                    "radius": 0.5,
+                    "motion": {
+                        "kind": "waypoints",
+                        "points": [{"t": 0, "offset": [-6.0, -6.0]}, {"t": 5, "offset": [0, 0]}],
+                    },
+                }
+            ],
+        },
+        "robots.start",
+    ),
     "obstacle-scales": (
         {
             "obstacles": [

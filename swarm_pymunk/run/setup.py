@@ -15,7 +15,7 @@ import numpy as np
 from swarm_pymunk.errors import ScenarioError
 from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
 from swarm_pymunk.run.loop import Loop
-from swarm_pymunk.run.motions import check_motions
+from swarm_pymunk.run.motions import check_motions, posed_obstacles
 from swarm_pymunk.run.physical import start_overlaps
 from swarm_pymunk.run.starts import draw_per_robot, overlapping_pairs, start_positions
 from swarm_pymunk.schema.scenario import Scenario
@@ -106,7 +106,8 @@ def _check_start(scenario: Scenario, start: np.ndarray, radii: np.ndarray) -> No
             f"robots {i} and {j} overlap: centres {d:.4g} m apart, radii sum "
             f"{radii[i] + radii[j]:.4g} m{more}",
         )
-    hit = start_overlaps(scenario, start, radii)
+    at_start = scenario.model_copy(update={"obstacles": posed_obstacles(scenario)})
+    hit = start_overlaps(at_start, start, radii)
     if hit:
         raise ScenarioError(
             "robots.start", f"robots {hit[:10]} overlap an obstacle or lie outside the arena walls"
