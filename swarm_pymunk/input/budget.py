@@ -188,6 +188,8 @@ def _frame_bytes(scenario: Scenario) -> int:
     per_robot = 16 + 1  # positions float64 (x, y), alive bool
     per_robot += 8 if scenario.record.velocities else 0  # float32 (vx, vy)
     per_robot += 8 if scenario.record.forces else 0
+    kind = scenario.robots.localisation.kind  # estimates float64 (x, y) + float32 heading, trace
+    per_robot += {"odometry": 20, "beacons": 24}.get(kind, 0)
     per_frame = 8 + N_SERIES * PER_SERIES_FRAME  # times + series
     return scenario.robots.count * per_robot + per_frame
 

@@ -100,6 +100,18 @@ def _check_cross(scenario: Scenario, lines: Lines, source: str) -> None:
         fail(("duration",), f"expected at most 1e9 physics steps, got {scenario.duration / dt:g}")
     _warn_rounded(scenario)
     _check_sequences(scenario, fail)
+    _warn_deprecated(scenario)
+
+
+def _warn_deprecated(scenario: Scenario) -> None:
+    """Say so when a deprecated key is set (it is still read)."""
+    if scenario.sensing.self_noise_std > 0:
+        warnings.warn(
+            "sensing.self_noise_std is deprecated: write robots.localisation: {kind: noisy, "
+            f"std: {scenario.sensing.self_noise_std}}} (the same run)",
+            ScenarioWarning,
+            stacklevel=4,
+        )
 
 
 def _check_sequences(scenario: Scenario, fail: Any) -> None:

@@ -25,6 +25,8 @@ SERIES = (
     "shape_index",
     "n_alive",
     "max_penetration",
+    "localisation_error_mean",
+    "localisation_error_max",
 )
 """Per-frame series of a Result, in this order."""
 
@@ -324,6 +326,22 @@ def final_metrics(
     m["max_penetration"] = float(tally.max_penetration)
     m["final_time"] = float(times[-1])
     return m
+
+
+def belief_metrics(believed_distance: np.ndarray, series: Mapping[str, np.ndarray]) -> dict:
+    """Final metrics of robots that estimate their pose (`robots.localisation`).
+
+    Args:
+        believed_distance: (M,) distance to ∂S of where the living robots believe they are, m.
+        series: the per-frame SERIES (the last frame's localisation error).
+    """
+    d = believed_distance
+    return {
+        "boundary_error_mean_belief": _num(d.mean()) if len(d) else None,
+        "boundary_error_max_belief": _num(d.max()) if len(d) else None,
+        "localisation_error_mean": _num(series["localisation_error_mean"][-1]),
+        "localisation_error_max": _num(series["localisation_error_max"][-1]),
+    }
 
 
 def _num(x: float) -> float | None:

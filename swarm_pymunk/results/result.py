@@ -76,6 +76,11 @@ class Result:
         masses: (N,) float64 true masses, kg.
         headings: (T, N) float32 body headings, rad, in [−π, π); NaN for removed robots;
             None for results saved before headings were recorded.
+        estimates: (T, N, 2) float64, m: each robot's estimate of its own centre
+            (`robots.localisation` of kind odometry or beacons), else None.
+        estimate_headings: (T, N) float32, rad: its estimate of its heading, else None.
+        covariance_traces: (T, N) float32, m² + rad²: the trace of its EKF's covariance
+            (kind beacons), else None.
         store: the trajectory store the per-frame arrays are read from (they are then
             `storeread.FrameArray`s, indexed like numpy arrays and read a chunk at a time),
             or None when they are numpy arrays in memory.
@@ -99,6 +104,9 @@ class Result:
     radii: np.ndarray | None = None
     masses: np.ndarray | None = None
     headings: Any = None
+    estimates: Any = None
+    estimate_headings: Any = None
+    covariance_traces: Any = None
     store: Path | None = None
     directory: Path | None = field(default=None, compare=False, repr=False)
 

@@ -41,7 +41,9 @@ __all__ = [
 _AGAIN = "run the scenario again (swarm-pymunk run ... --out DIR)"
 _DIMS = {1: ("robot",), 2: ("robot", "xy")}
 
-FRAME_ARRAYS = ("positions", "velocities", "forces", "alive", "headings")
+BELIEF_ARRAYS = ("estimates", "estimate_headings", "covariance_traces")
+"""Per-frame arrays of the robots' own pose estimates (recorded when they localise)."""
+FRAME_ARRAYS = ("positions", "velocities", "forces", "alive", "headings", *BELIEF_ARRAYS)
 """Per-frame (T, N, ...) fields of Result, saved as arrays of the store (empty ones are not)."""
 
 R = TypeVar("R")
@@ -205,6 +207,7 @@ def _build(
         radii=reader.static("radii"),
         masses=reader.static("masses"),
         headings=get.get("headings"),
+        **{name: get[name] for name in BELIEF_ARRAYS if name in get},
         store=reader.root,
         **extra,
     )

@@ -38,7 +38,7 @@ import numpy as np
 
 from swarm_pymunk.engine.protocol import Engine
 from swarm_pymunk.robots import limits
-from swarm_pymunk.robots.diffdrive import DiffDriveParams, disc_inertia
+from swarm_pymunk.robots.diffdrive import DiffDriveParams, Wrench, disc_inertia
 from swarm_pymunk.robots.plant import DiffDrivePlant
 from swarm_pymunk.robots.twins import (
     DiffDriveMaths,
@@ -73,6 +73,14 @@ class Actuator:
         if self.noise_std == 0:
             return None
         return limits.actuator_noise(self.seed, tick, n, self.noise_std)
+
+
+class OwnPose(Protocol):
+    """A robot's own view of its heading (`robots.localisation.Localiser`)."""
+
+    def heading_frame(self, state: TickState) -> tuple[np.ndarray, np.ndarray]:
+        """Believed headings (N,), rad, and the velocities (N, 2), m/s, in that frame."""
+        ...
 
 
 class Actuation(Protocol):
@@ -236,6 +244,8 @@ class DiffDriveActuation:
         self.step_damping = float(step_damping)
         self.plant = plant
         self.maths = make_diffdrive_maths(True) if maths is None else maths
+        self.belief: OwnPose | None = None  # the robot's own heading (localisation), or truth
+        self.wrench: Wrench | None = None  # the last step's, for the wheel encoders
 
     def controlled(self, state: TickState) -> tuple[np.ndarray, np.ndarray]:
         """The offset points p = q + L h(θ) and their velocities ṗ = v + L ω n(θ)."""
@@ -258,10 +268,13 @@ class DiffDriveActuation:
     def apply(self, engine: Engine, state: TickState, held: np.ndarray) -> np.ndarray:
         """Wheel forces for the held u at the current pose, through the plant to the engine."""
         act = self.actuator
+        theta, v = state.theta, state.v
+        if self.belief is not None:  # the linearisation acts on the believed heading
+            theta, v = self.belief.heading_frame(state)
         wheels = self.maths.wheel_commands(
             held[:, :2],
-            state.theta,
-            state.v,
+            theta,
+            v,
             state.omega,
             act.nominal_mass,
             self.inertia,
@@ -271,7 +284,9 @@ class DiffDriveActuation:
         )
         wheels *= act.gain[:, None]
         wheels += held[:, 2:]
-        return self.plant.push(engine, wheels, state.v, state.theta, state.omega, state.alive).force
+        plant, alive = self.plant, state.alive
+        self.wrench = plant.push(engine, wheels, state.v, state.theta, state.omega, alive)
+        return self.wrench.force
 
 
 def make_actuation(

@@ -26,6 +26,7 @@ from swarm_pymunk.laws.potentials import proximity_energy
 from swarm_pymunk.laws.tick_kernels import state_within
 from swarm_pymunk.results.metrics import Tally, energy, frame_series
 from swarm_pymunk.robots.actuation import Actuation
+from swarm_pymunk.robots.localisation import Localiser, belief_series
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.recorder import Frame, FrameSink
 from swarm_pymunk.run.state import TickState
@@ -63,6 +64,8 @@ class Loop:
         timeline: events, shape switches and exploration kicks.
         recorder: where frames go.
         blow_up_speed: a robot faster than this (m/s) ends the run (`physics.max_speed`).
+        localiser: the robots' pose estimators (`robots.localisation`), or None (they know
+            their pose, or the law draws its white noise itself).
     """
 
     def __init__(
@@ -76,6 +79,7 @@ class Loop:
         timeline: Timeline,
         recorder: FrameSink,
         blow_up_speed: float,
+        localiser: Localiser | None = None,
     ):
         self.state = state
         self.clock = clock
@@ -86,6 +90,7 @@ class Loop:
         self.timeline = timeline
         self.recorder = recorder
         self.blow_up_speed = blow_up_speed
+        self.localiser = localiser
         self.tally = Tally()
         self.step = 0
         self.command: ControlOutput | None = None
@@ -122,6 +127,8 @@ class Loop:
             if record:
                 self.recorder.append(self.frame(state, command))
             world.step()
+            if self.localiser is not None:  # dead reckoning over the step just taken
+                self.localiser.step(state, self.force, getattr(actuation, "wrench", None))
             self.depth = max(self.depth, world.contact_depth())
             if progress is not None:
                 progress.advance(step + 1)
@@ -156,6 +163,8 @@ class Loop:
         """
         check_state(state, self.blow_up_speed)
         state = self.timeline.switch_on_time(state)
+        if self.localiser is not None:
+            self.localiser.tick(state)
         q, v = self.actuation.controlled(state)
         command = self.law.command(
             q, v, state.alive, state.tick, self.shapes[state.target], state.target, want_energy
@@ -225,7 +234,9 @@ class Loop:
             target=state.target,
             penetration=depth,
         )
-        return Frame(state.t, q, v, alive, self.force, state.theta, series)
+        belief = self.localiser.belief() if self.localiser is not None else None
+        series.update(belief_series(q, alive, belief, law.localisation is None))
+        return Frame(state.t, q, v, alive, self.force, state.theta, series, belief)
 
     def record_final(self) -> None:
         """Record the state now as the last frame (end of run or interruption)."""

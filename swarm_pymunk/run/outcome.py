@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from swarm_pymunk.results.metrics import coverage, edge_lengths, final_metrics
+from swarm_pymunk.results.metrics import belief_metrics, coverage, edge_lengths, final_metrics
 from swarm_pymunk.results.result import Result
 from swarm_pymunk.run.recorder import MemoryRecorder, Recording, StreamRecorder, build_result
 from swarm_pymunk.run.setup import Run, Setup
@@ -127,6 +127,10 @@ def run_metrics(run: Run, recording: Recording) -> dict[str, Any]:
     metrics["coverage"] = coverage_of(
         setup.shapes[target], final[alive], run.scenario.metrics.tolerance
     )
+    estimates = recording.arrays.get("estimates")
+    if estimates is not None and len(estimates):  # the same, where the robots believe they are
+        believed = boundary_distance(setup.shapes[target], np.asarray(estimates[-1])[alive])
+        metrics.update(belief_metrics(believed, recording.series))
     return metrics
 
 

@@ -20,6 +20,7 @@ import numpy as np
 
 from swarm_pymunk.results.metrics import SERIES
 from swarm_pymunk.results.result import Result
+from swarm_pymunk.robots.localisation import Belief, localisation_tracks
 from swarm_pymunk.schema.scenario import Scenario
 
 
@@ -33,6 +34,7 @@ class Frame:
         force: (N, 2) actuator force applied after this instant, N.
         theta: (N,) body headings, rad.
         series: this frame's value of each SERIES name.
+        belief: the robots' estimates of their own poses (`robots.localisation`), or None.
     """
 
     t: float
@@ -42,6 +44,7 @@ class Frame:
     force: np.ndarray
     theta: np.ndarray
     series: dict[str, float]
+    belief: Belief | None = None
 
 
 def _live(x: np.ndarray, alive: np.ndarray) -> np.ndarray:
@@ -56,6 +59,14 @@ def _heading(frame: Frame) -> np.ndarray:
 
 def _series_row(frame: Frame) -> np.ndarray:
     return np.array([frame.series.get(k, np.nan) for k in SERIES], dtype=np.float64)
+
+
+def _believed(frame: Frame, name: str) -> np.ndarray:
+    """The frame's belief `name` (q, theta, trace), NaN for removed robots (NaN: none)."""
+    got = getattr(frame.belief, name, None) if frame.belief is not None else None
+    if got is None:
+        return np.full(len(frame.alive), np.nan)
+    return _live(got, frame.alive)
 
 
 @dataclass(frozen=True, slots=True)
@@ -85,21 +96,39 @@ TRACKS = (
     Track("alive", "|b1", lambda n: (n,), ("robot",), lambda f: f.alive),
     Track("headings", "<f4", lambda n: (n,), ("robot",), _heading),
     Track("series", "<f8", lambda n: (len(SERIES),), ("series",), _series_row),
+    Track("estimates", "<f8", lambda n: (n, 2), ("robot", "xy"), lambda f: _believed(f, "q")),
+    Track("estimate_headings", "<f4", lambda n: (n,), ("robot",), lambda f: _believed(f, "theta")),
+    Track("covariance_traces", "<f4", lambda n: (n,), ("robot",), lambda f: _believed(f, "trace")),
 )
 """Every array a frame can record, in store order (`tracks` picks the recorded ones)."""
-OPTIONAL = {"velocities": "velocities", "forces": "forces"}
-"""Tracks recorded only when their `record.<flag>` is on."""
+OPTIONAL = {
+    "velocities": "velocities",
+    "forces": "forces",
+    "estimates": "estimates",
+    "estimate_headings": "estimates",
+    "covariance_traces": "covariance",
+}
+"""Tracks recorded only when their `record.<flag>` (or the localisation's kind) is on."""
 
 
-def tracks(*, velocities: bool, forces: bool) -> list[Track]:
-    """The tracks a run records (`record.velocities`, `record.forces`)."""
+def tracks(
+    *, velocities: bool, forces: bool, estimates: bool = False, covariance: bool = False
+) -> list[Track]:
+    """The tracks a run records (`record.velocities`, `record.forces`, `localisation_tracks`)."""
     on = {"velocities": velocities, "forces": forces}
+    on.update(estimates=estimates, covariance=covariance)
     return [t for t in TRACKS if on.get(OPTIONAL.get(t.name, ""), True)]
 
 
 def scenario_tracks(scenario: Scenario) -> list[Track]:
     """The tracks of a scenario's run."""
-    return tracks(velocities=scenario.record.velocities, forces=scenario.record.forces)
+    estimates, covariance = localisation_tracks(scenario)
+    return tracks(
+        velocities=scenario.record.velocities,
+        forces=scenario.record.forces,
+        estimates=estimates,
+        covariance=covariance,
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -166,11 +195,24 @@ class MemoryRecorder:
         n_frames: most frames the run can record.
         n_robots: N.
         velocities, forces: keep those per frame (`record.velocities`, `record.forces`).
+        estimates, covariance: keep the robots' estimates and their covariance traces
+            (`localisation_tracks`).
     """
 
-    def __init__(self, n_frames: int, n_robots: int, *, velocities: bool, forces: bool):
+    def __init__(
+        self,
+        n_frames: int,
+        n_robots: int,
+        *,
+        velocities: bool,
+        forces: bool,
+        estimates: bool = False,
+        covariance: bool = False,
+    ):
         self.n_robots = n_robots
-        self.tracks = tracks(velocities=velocities, forces=forces)
+        self.tracks = tracks(
+            velocities=velocities, forces=forces, estimates=estimates, covariance=covariance
+        )
         self.buffers = {t.name: _empty(t, n_frames, n_robots) for t in self.tracks}
         self.count = 0
 
@@ -298,6 +340,9 @@ def build_result(
         forces=recording.get("forces"),
         alive=recording.alive,
         headings=recording.arrays.get("headings"),
+        estimates=recording.arrays.get("estimates"),
+        estimate_headings=recording.arrays.get("estimate_headings"),
+        covariance_traces=recording.arrays.get("covariance_traces"),
         edges=edges,
         series=recording.series,
         metrics=metrics,

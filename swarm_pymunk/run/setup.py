@@ -14,6 +14,7 @@ import numpy as np
 
 from swarm_pymunk.errors import ScenarioError
 from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
+from swarm_pymunk.run.localisation_checks import check_localisation
 from swarm_pymunk.run.loop import Loop
 from swarm_pymunk.run.physical import start_overlaps
 from swarm_pymunk.run.starts import draw_per_robot, overlapping_pairs, start_positions
@@ -66,6 +67,7 @@ def prepare(
     except ValueError as exc:
         raise ScenarioError("robots.start", str(exc)) from None
     _check_start(scenario, start, radii)
+    check_localisation(scenario)
     edges = _proximity_graph(scenario, start)
     shapes = scenario_shapes(scenario, shape_cache)
     sensing_seed = int(rng.integers(0, 2**63 - 1))

@@ -34,6 +34,7 @@ from swarm_pymunk.laws.steering import SteerParams
 from swarm_pymunk.laws.steering_forces import Steering
 from swarm_pymunk.results.result import Result
 from swarm_pymunk.robots.actuation import make_actuation
+from swarm_pymunk.robots.localisation import localisation_tracks, make_localiser, own_noise_std
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.interrupts import GracefulStop
 from swarm_pymunk.run.loop import BlowUp, Loop
@@ -100,8 +101,14 @@ def wire(
     )
     clock = Clock.of(scenario)
     if recorder is None:
+        estimates, covariance = localisation_tracks(scenario)
         recorder = MemoryRecorder(
-            clock.n_frames, n, velocities=scenario.record.velocities, forces=scenario.record.forces
+            clock.n_frames,
+            n,
+            velocities=scenario.record.velocities,
+            forces=scenario.record.forces,
+            estimates=estimates,
+            covariance=covariance,
         )
     compiled = scenario.control.backend == "numba"  # the one reading: every twin follows it
     actuation = make_actuation(
@@ -112,16 +119,23 @@ def wire(
         setup.sensing_seed,
         compiled=compiled,
     )
+    localiser = make_localiser(scenario, setup.start, setup.masses, setup.nominal_mass, rng)
+    law = control_law(scenario, setup, compiled=compiled)
+    if localiser is not None:  # the shape term and the drive act on the belief
+        law.localisation = localiser
+        if hasattr(actuation, "belief"):
+            actuation.belief = localiser
     loop = Loop(
         initial_state(setup.start, actuation.width),
         clock,
         (world or make_world)(scenario, setup),
-        control_law(scenario, setup, compiled=compiled),
+        law,
         actuation,
         setup.shapes,
         timeline,
         recorder,
         scenario.physics.max_speed,
+        localiser,
     )
     return Run(scenario, setup, loop)
 
@@ -143,7 +157,8 @@ def control_law(scenario: Scenario, setup: Setup, *, compiled: bool) -> ControlL
             Surfaces.from_scenario(scenario.obstacles, scenario.arena),
             compiled,
         )
-    own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
+    std = own_noise_std(scenario)
+    own = Localisation(std, seed) if std > 0 else None
     return ControlLaw(
         control.shape_gain,
         control.damping,

@@ -21,6 +21,7 @@ from swarm_pymunk.schema.common import (
     check_box,
     number,
 )
+from swarm_pymunk.schema.localisation import LocalisationSpec, PerfectLocalisation
 
 # ---------------------------------------------------------------- robots
 
@@ -180,6 +181,12 @@ class Robots(Model):
         default_factory=PointModel,
         description="{kind: point} (default, the paper's double integrator) or {kind: "
         "diffdrive, wheel_base, offset, max_wheel_force, max_wheel_speed, wheel_friction}.",
+    )
+    localisation: LocalisationSpec = Field(
+        default_factory=PerfectLocalisation,
+        description="How each robot knows its own pose: {kind: perfect} (default), {kind: "
+        "noisy, std}, {kind: odometry, encoder_std, heading_std} or {kind: beacons, anchors, "
+        "range_std, rate, max_range, encoder_std, heading_std} (docs/localisation.md).",
     )
 
     @field_validator("nominal_mass", mode="before")
