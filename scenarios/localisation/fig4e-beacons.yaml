@@ -11,5 +11,5 @@ robots:
     anchors: [[-35.0, -35.0], [35.0, -35.0], [35.0, 35.0], [-35.0, 35.0]]
     range_std: 0.05
     rate: 2.0
-    encoder_std: 0.02
-    heading_std: 0.01
+    encoder_std: 0.002
+    heading_std: 0.005

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from swarm_pymunk.render.belief import anchors_of
 from swarm_pymunk.render.view import Box, union
 from swarm_pymunk.shapes.base import Shape
 
@@ -133,6 +134,7 @@ def scene_bounds(result: Result, shapes: ShapeCache) -> Box:
         t = scenario.arena.thickness
         return union([(x0 - t, y0 - t, x1 + t, y1 + t), target])
     boxes += [obstacle_bounds(o) for o in scenario.obstacles]
+    boxes += [(x, y, x, y) for x, y in anchors_of(result)]  # beacons, if any
     extent = _extent(result.positions)  # a chunk at a time: a long run is not read whole
     if extent is not None:
         r = float(np.max(robot_radii(result)))

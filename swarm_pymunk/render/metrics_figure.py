@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from swarm_pymunk.render.belief import localisation_panels
 from swarm_pymunk.render.cutoff import cutoff_steps
 from swarm_pymunk.render.data import ShapeCache, robot_radii, shape_indices
 from swarm_pymunk.render.mplfig import new_figure, save_png
@@ -58,8 +59,12 @@ def metrics_figure(result: Result, *, dpi: float = 100.0) -> Figure:
     t = np.asarray(result.times, dtype=float)
     series = dict(result.series or {})
     _fill_missing(result, series)
-    fig, _ = new_figure(*_SIZE, max(dpi, MIN_WIDTH_PX / _SIZE[0]))
-    axes = fig.subplots(2, 2, sharex=True)
+    localising = result.estimates is not None  # a third column: the localisation error
+    size = (_SIZE[0] * 1.5, _SIZE[1]) if localising else _SIZE
+    fig, _ = new_figure(*size, max(dpi, MIN_WIDTH_PX / size[0]))
+    axes = fig.subplots(2, 3 if localising else 2, sharex=True)
+    if localising:
+        localisation_panels(axes[0, 2], axes[1, 2], t, result)
     tol = scenario.metrics.tolerance
     r = robot_radii(result)
     contact = 2 * float(np.min(r)) if len(r) else None
