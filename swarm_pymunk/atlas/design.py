@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from swarm_pymunk.atlas.localisation import localisation_factors
 from swarm_pymunk.schema.scenario import Repulsion, Scenario
 
 __all__ = ["Factor", "Plan", "factors_for", "plan_for"]
@@ -206,6 +207,7 @@ def factors_for(scenario: Scenario, *, quick: bool = False) -> list[Factor]:  # 
     steer = _steer_factor(scenario, lad["steer"])
     if steer is not None:
         out.append(steer)
+    out += localisation_factors(scenario, Factor, quick=quick)
     return out
 
 

@@ -31,7 +31,13 @@ if TYPE_CHECKING:
 
 __all__ = ["Criterion", "NOISE_KEYS", "criteria_for", "derived", "judge"]
 
-NOISE_KEYS = ("sensing.noise_std", "sensing.self_noise_std", "control.actuator_noise_std")
+NOISE_KEYS = (
+    "sensing.noise_std",
+    "sensing.self_noise_std",
+    "control.actuator_noise_std",
+    "robots.localisation.encoder_std",
+    "robots.localisation.range_std",
+)
 """Factors whose runs never come to rest: `steady: auto` judges them by the band."""
 
 
