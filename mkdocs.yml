@@ -59,6 +59,7 @@ nav:
   - The model:
       - Equations and physics: model.md
       - Robots: robots.md
+      - Localisation: localisation.md
   - The project:
       - Design: design.md
       - Performance: performance.md

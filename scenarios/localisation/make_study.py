@@ -1,14 +1,14 @@
 """Measure how much localisation error the law survives; draw docs/showcase/localisation-*.png.
 
-    python scenarios/localisation/make_study.py [--seeds 2] [--duration 80]
+    python scenarios/localisation/make_study.py [--seeds 2] [--duration 70]
 
 Every run goes through the command (`swarm-pymunk run ... --set ...`, no video), one at a
 time; the numbers are each run's final metrics (metrics.json). Three studies:
 
 1. odometry only (fig4e-odometry.yaml, heading_std 0): encoder noise σ_e from 0 to 0.01 m/√s;
 2. beacons (fig4e-beacons.yaml) with strong encoder noise σ_e = 0.01 m/√s: 1 to 4 beacons
-   at 2 Hz, and 4 beacons from 0.1 to 2 Hz;
-3. contact density (dense-crowd-odometry.yaml, noiseless encoders): 30 to 160 robots in the
+   at 2 Hz, and 4 beacons at 0.1, 0.5 and 2 Hz;
+3. contact density (dense-crowd-odometry.yaml, noiseless encoders): 30, 90 and 160 robots in the
    same circle, with and without contact.
 
 Success is the scenario's own criterion: every robot within metrics.tolerance (0.1 m) of ∂S
@@ -30,10 +30,10 @@ from matplotlib.figure import Figure
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE.parent.parent / "docs" / "showcase"
-ENCODERS = [0.0, 0.0005, 0.001, 0.002, 0.005, 0.01]
+ENCODERS = [0.0, 0.001, 0.002, 0.005, 0.01]
 ANCHORS = [[-35.0, -35.0], [35.0, -35.0], [35.0, 35.0], [-35.0, 35.0]]
-RATES = [0.1, 0.2, 0.5, 1.0, 2.0]
-CROWDS = [30, 60, 90, 120, 160]
+RATES = [0.1, 0.5, 2.0]
+CROWDS = [30, 90, 160]
 
 
 def run(file: str, sets: dict, out: Path) -> dict:
@@ -125,7 +125,7 @@ def main() -> None:
     """Run the studies, print a table, draw the figure."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=2)
-    parser.add_argument("--duration", type=float, default=80.0)
+    parser.add_argument("--duration", type=float, default=70.0)
     a = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         got = study(a.seeds, a.duration, Path(tmp))
