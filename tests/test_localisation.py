@@ -230,3 +230,16 @@ def test_deprecated_self_noise_std_still_runs_the_noisy_kind_with_a_warning(tmp_
     assert np.array_equal(a.positions, b.positions)
     c = _run(tmp_path, base, "perfect")
     assert not np.array_equal(a.positions, c.positions)
+
+
+def test_the_same_scenario_and_seed_give_the_same_estimates_to_the_bit():
+    from swarm_pymunk import load_scenario, simulate
+
+    here = Path(__file__).resolve().parents[1] / "scenarios" / "localisation"
+    sc = load_scenario(here / "fig4e-beacons.yaml", {"duration": 3.0})
+    a, b = simulate(sc), simulate(sc)
+    assert np.array_equal(a.estimates, b.estimates)
+    assert np.array_equal(a.covariance_traces, b.covariance_traces)
+    assert np.array_equal(a.positions, b.positions)
+    other = simulate(load_scenario(here / "fig4e-beacons.yaml", {"duration": 3.0, "seed": 1}))
+    assert not np.array_equal(a.estimates, other.estimates)

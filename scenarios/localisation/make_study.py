@@ -30,9 +30,9 @@ from matplotlib.figure import Figure
 
 HERE = Path(__file__).resolve().parent
 OUT = HERE.parent.parent / "docs" / "showcase"
-ENCODERS = [0.0, 0.001, 0.002, 0.005, 0.01]
+ENCODERS = [0.0, 0.001, 0.003, 0.01]
 ANCHORS = [[-35.0, -35.0], [35.0, -35.0], [35.0, 35.0], [-35.0, 35.0]]
-RATES = [0.1, 0.5, 2.0]
+RATES = [0.1, 0.5]  # and 2 Hz: the count study's 4 beacons
 CROWDS = [30, 90, 160]
 
 
@@ -69,6 +69,7 @@ def study(seeds: int, duration: float, tmp: Path) -> dict:
         for rate in RATES:
             sets = {**noisy, "robots.localisation.rate": rate}
             got["rate"].setdefault(rate, []).append(one("fig4e-beacons.yaml", sets))
+        got["rate"].setdefault(2.0, []).append(got["count"][4][-1])
         for count in CROWDS:
             for contact in (True, False):
                 sets = {"seed": seed, "robots.count": count, "physics.collisions": contact}
