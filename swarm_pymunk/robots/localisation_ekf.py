@@ -51,13 +51,12 @@ def predict_wheels(
     """
     d = 0.5 * (travel[:, 0] + travel[:, 1])
     c, s = np.cos(x[:, 2]), np.sin(x[:, 2])
-    if p is not None:
-        f = np.zeros_like(p)
-        f[:, 0, 0] = f[:, 1, 1] = f[:, 2, 2] = 1.0
-        f[:, 0, 2] = -d * s
-        f[:, 1, 2] = d * c
-        fp = np.einsum("nij,njk->nik", f, p)
-        p[:] = np.einsum("nij,nkj->nik", fp, f)
+    if p is not None:  # F P Fᵀ written out: F = I but for F_02 = −d s, F_12 = d c
+        f02, f12 = (-d * s)[:, None], (d * c)[:, None]
+        p[:, 0, :] += f02 * p[:, 2, :]
+        p[:, 1, :] += f12 * p[:, 2, :]
+        p[:, :, 0] += p[:, :, 2] * f02
+        p[:, :, 1] += p[:, :, 2] * f12
         gx = 0.5 * np.stack([c, s], axis=1)  # (N, 2): ∂(x, y)/∂d_L = ∂(x, y)/∂d_R
         gt = 1.0 / wheel_base
         p[:, :2, :2] += (2.0 * var_travel) * gx[:, :, None] * gx[:, None, :]
@@ -103,12 +102,13 @@ def range_update(
     safe = np.maximum(h, 1e-9)
     jac = np.zeros((len(x), 3))
     jac[:, :2] = rel / safe[:, None]
-    ph = np.einsum("nij,nj->ni", p, jac)  # P Hᵀ, (N, 3)
-    s = np.einsum("ni,ni->n", jac, ph) + var
+    ph = np.matmul(p, jac[:, :, None])[:, :, 0]  # P Hᵀ, (N, 3)
+    s = np.sum(jac * ph, axis=1) + var
     gain = np.where(seen[:, None], ph / s[:, None], 0.0)  # K, (N, 3)
     x += gain * (z - h)[:, None]
     a = np.eye(3)[None] - gain[:, :, None] * jac[:, None, :]  # I − K H
-    p[:] = np.einsum("nij,njk,nlk->nil", a, p, a) + var * gain[:, :, None] * gain[:, None, :]
+    p[:] = np.matmul(np.matmul(a, p), a.transpose(0, 2, 1))
+    p += var * gain[:, :, None] * gain[:, None, :]
 
 
 def nees(x: np.ndarray, p: np.ndarray, truth: np.ndarray) -> np.ndarray:
