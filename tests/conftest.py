@@ -78,6 +78,10 @@ SCENARIO_FILES: dict[str, float | None] = {
     "physics/wall-in-the-way.yaml": None,  # 200 s; 4 of 12 on ∂S (the lee holds the rest)
     "physics/doorway.yaml": None,  # 200 s; converged at 137.5 s
     "physics/u-trap.yaml": None,  # 200 s; 6 of 12 on ∂S (the U holds the rest)
+    # robots that localise (tests/test_localisation_scenarios.py runs them full length)
+    "localisation/fig4e-odometry.yaml": 30.0,  # of 150 s; the drift while they move
+    "localisation/fig4e-beacons.yaml": 30.0,  # of 150 s
+    "localisation/dense-crowd-odometry.yaml": 10.0,  # of 30 s; in contact from ~3 s
     # general shapes: the thin-plate-spline fit costs more than the run; keep runs short
     "paper/fig3-letter-P.yaml": 10.0,  # of 30 s
     "paper/fig6-LUIZ.yaml": 10.0,  # of 40 s
