@@ -79,43 +79,69 @@ def study(seeds: int, duration: float, tmp: Path) -> dict:
     return got
 
 
-def _stat(runs: list[dict], key: str) -> tuple[float, float, float]:
-    v = np.array([r[key] for r in runs], dtype=float)
-    return float(v.mean()), float(v.min()), float(v.max())
+KEYS = ("on_boundary_fraction", "boundary_error_max", "localisation_error_mean")
+"""The metrics the table and the figure show."""
 
 
-def draw(got: dict) -> None:
-    """docs/showcase/localisation-study.png: four panels, mean with the seeds' range."""
-    fig = Figure(figsize=(16, 4.0))
+def summarise(got: dict) -> dict:
+    """The runs as study -> level (a string) -> metric -> [mean, min, max] over the seeds."""
+    out: dict = {}
+    for name, cells in got.items():
+        for x, runs in sorted(cells.items()):
+            v = {k: np.array([r[k] for r in runs], dtype=float) for k in KEYS}
+            level = ",".join(map(str, x)) if isinstance(x, tuple) else str(x)
+            out.setdefault(name, {})[level] = {
+                k: [float(a.mean()), float(a.min()), float(a.max())] for k, a in v.items()
+            }
+    return out
+
+
+def _levels(cells: dict) -> list[str]:
+    return sorted(cells, key=float)
+
+
+def _ladder(ax: object, cells: dict, title: str) -> tuple:
+    """On ∂S (left axis, 0..1) and the mean localisation error (right axis, log m)."""
+    xs = _levels(cells)
+    pos = np.arange(len(xs))
+    on = np.array([cells[x]["on_boundary_fraction"] for x in xs])
+    err = np.array([cells[x]["localisation_error_mean"] for x in xs])
+    ax.plot(pos, on[:, 0], "o-", color="C0", label="on ∂S at the end (fraction)")
+    ax.fill_between(pos, on[:, 1], on[:, 2], color="C0", alpha=0.2)
+    ax.set_ylim(0, 1.05)
+    ax.set_xticks(pos, [f"{float(x):g}" for x in xs])
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    right = ax.twinx()
+    right.plot(pos, err[:, 0], "s--", color="C3", label="mean ‖q̂ − q‖ (m, right)")
+    right.fill_between(pos, err[:, 1], err[:, 2], color="C3", alpha=0.2)
+    right.set_yscale("log")
+    right.set_ylim(0.005, 5.0)
+    right.tick_params(axis="y", colors="C3")
+    return ax, right
+
+
+def draw(stats: dict) -> None:
+    """docs/showcase/localisation-study.png: mean over the seeds with their range."""
+    fig = Figure(figsize=(17, 4.2))
     axes = fig.subplots(1, 4)
-    panels = [
-        ("encoder", "odometry only: encoder noise σ_e (m/√s)", "on_boundary_fraction"),
-        ("count", "beacons at 2 Hz, σ_e = 0.01 m/√s: count", "on_boundary_fraction"),
-        ("rate", "4 beacons, σ_e = 0.01 m/√s: rate (Hz)", "on_boundary_fraction"),
-    ]
-    for ax, (name, title, key) in zip(axes, panels, strict=False):
-        xs = sorted(got[name])
-        for metric, colour, label in (
-            (key, "C0", "on ∂S (fraction)"),
-            ("localisation_error_mean", "C3", "mean ‖q̂ − q‖ (m)"),
-        ):
-            s = np.array([_stat(got[name][x], metric) for x in xs])
-            pos = np.arange(len(xs))
-            ax.plot(pos, s[:, 0], "o-", color=colour, label=label)
-            ax.fill_between(pos, s[:, 1], s[:, 2], color=colour, alpha=0.2)
-        ax.set_xticks(np.arange(len(xs)), [f"{x:g}" for x in xs])
-        ax.set_title(title, fontsize=9)
-        ax.set_ylim(0, 1.05)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8, loc="center left")
+    left, right = _ladder(axes[0], stats["encoder"], "odometry only: encoder noise σ_e (m/√s)")
+    _ladder(axes[1], stats["count"], "σ_e = 0.01 m/√s, beacons at 2 Hz: how many")
+    _ladder(axes[2], stats["rate"], "σ_e = 0.01 m/√s, 4 beacons: rate (Hz)")
+    handles = left.get_legend_handles_labels()[0] + right.get_legend_handles_labels()[0]
+    labels = left.get_legend_handles_labels()[1] + right.get_legend_handles_labels()[1]
+    axes[0].legend(handles, labels, fontsize=7, loc="lower left")
     ax = axes[3]
-    for contact, colour in ((True, "C3"), (False, "C0")):
-        s = np.array([_stat(got["crowd"][(c, contact)], "localisation_error_mean") for c in CROWDS])
-        ax.plot(CROWDS, s[:, 0], "o-", color=colour, label="contact" if contact else "no contact")
-        ax.fill_between(CROWDS, s[:, 1], s[:, 2], color=colour, alpha=0.2)
-    ax.set_title("dense crowd, noiseless odometry: mean drift (m)", fontsize=9)
+    crowd = stats["crowd"]
+    counts = sorted({int(k.split(",")[0]) for k in crowd})
+    for contact, colour in (("True", "C3"), ("False", "C0")):
+        drift = [crowd[f"{c},{contact}"]["localisation_error_mean"][0] for c in counts]
+        label = "contact" if contact == "True" else "no contact (bodies pass through)"
+        ax.plot(counts, drift, "o-", color=colour, label=label)
+    ax.set_title("dense crowd, noiseless encoders: mean drift at 30 s (m)", fontsize=9)
     ax.set_xlabel("robots in the r = 3 m circle (47 fit side by side)")
-    ax.legend(fontsize=8)
+    ax.set_ylim(0, None)
+    ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     OUT.mkdir(parents=True, exist_ok=True)
@@ -123,22 +149,24 @@ def draw(got: dict) -> None:
 
 
 def main() -> None:
-    """Run the studies, print a table, draw the figure."""
+    """Run the studies (or read a saved summary), print a table, draw the figure."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=2)
     parser.add_argument("--duration", type=float, default=70.0)
+    parser.add_argument("--redraw", action="store_true", help="draw the saved summary again")
     a = parser.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        got = study(a.seeds, a.duration, Path(tmp))
-    keys = ("on_boundary_fraction", "boundary_error_max", "localisation_error_mean")
-    for name, cells in got.items():
-        for x, runs in sorted(cells.items()):
-            row = "  ".join(
-                f"{k} {_stat(runs, k)[0]:.3g} [{_stat(runs, k)[1]:.3g}, {_stat(runs, k)[2]:.3g}]"
-                for k in keys
-            )
-            print(f"{name:8s} {x!s:14s} {row}")
-    draw(got)
+    saved = OUT / "localisation-study.json"
+    if a.redraw:
+        stats = json.loads(saved.read_text())
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            stats = summarise(study(a.seeds, a.duration, Path(tmp)))
+        saved.write_text(json.dumps(stats, indent=1) + "\n")
+    for name, cells in stats.items():
+        for level, row in cells.items():
+            text = "  ".join(f"{k} {m:.3g} [{lo:.3g}, {hi:.3g}]" for k, (m, lo, hi) in row.items())
+            print(f"{name:8s} {level:12s} {text}")
+    draw(stats)
 
 
 if __name__ == "__main__":
