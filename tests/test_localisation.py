@@ -226,6 +226,7 @@ def test_deprecated_self_noise_std_still_runs_the_noisy_kind_with_a_warning(tmp_
     path.write_text(yaml.safe_dump(old))
     r = cli("check", str(path))
     assert r.returncode == 0 and "deprecated" in r.stderr, r.stderr
+    assert "robots.localisation: noisy, σ = 0.05 m per tick" in r.stdout, r.stdout
     a, b = _run(tmp_path, old, "old"), _run(tmp_path, new, "new")
     assert np.array_equal(a.positions, b.positions)
     c = _run(tmp_path, base, "perfect")

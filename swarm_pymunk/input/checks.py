@@ -24,6 +24,7 @@ def assumption_report(scenario: Scenario) -> tuple[list[str], list[str]]:
     for ix in scenario.control.interactions:
         lines.append(_law_line(ix))
     lines.append(_drive_line(scenario))
+    lines.append(_localisation_line(scenario))
     pair_ranges = (ix.range for ix in scenario.control.interactions if ix.kind != "obstacle")
     if scenario.sensing_range < max(pair_ranges, default=0):
         problems.append(
@@ -90,3 +91,23 @@ def _drive_line(scenario: Scenario) -> str:
     top = f"top speed {speed} m/s" if speed is not None else "no top speed"
     grip = f"traction μ = {mu}" if mu is not None else "no traction limit"
     return f"robots.model: point, {top}, {grip}"
+
+
+def _localisation_line(scenario: Scenario) -> str:
+    """`robots.localisation`: what each robot knows of its own pose."""
+    spec = scenario.robots.localisation
+    if spec.kind == "perfect":
+        if scenario.sensing.self_noise_std > 0:
+            return f"robots.localisation: noisy, σ = {scenario.sensing.self_noise_std} m per tick"
+        return "robots.localisation: perfect (the true pose, the paper's assumption)"
+    if spec.kind == "noisy":
+        return f"robots.localisation: noisy, σ = {spec.std} m per tick"
+    odometry = f"encoders σ_e = {spec.encoder_std} m/√s, heading σ_θ = {spec.heading_std} rad/√s"
+    if spec.kind == "odometry":
+        return f"robots.localisation: odometry only, {odometry}"
+    ticks = max(1, round(1.0 / (spec.rate * scenario.control_period)))
+    rate = 1.0 / (ticks * scenario.control_period)
+    return (
+        f"robots.localisation: EKF, {len(spec.anchors)} beacon(s) at {rate:.4g} Hz "
+        f"(every {ticks} control ticks), σ_r = {spec.range_std} m; {odometry}"
+    )
