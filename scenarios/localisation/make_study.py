@@ -1,4 +1,4 @@
-"""Measure how much localisation error the law survives; draw docs/showcase/localisation-*.png.
+"""Measure how much localisation error the law survives; draw docs/showcase/localisation-study.png.
 
     python scenarios/localisation/make_study.py [--seeds 2] [--duration 70]
 
@@ -155,7 +155,7 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=70.0)
     parser.add_argument("--redraw", action="store_true", help="draw the saved summary again")
     a = parser.parse_args()
-    saved = OUT / "localisation-study.json"
+    saved = HERE / "study.json"
     if a.redraw:
         stats = json.loads(saved.read_text())
     else:
