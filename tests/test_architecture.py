@@ -49,6 +49,7 @@ PURE = (
     "atlas/analysis.py",
     "atlas/design.py",
     "atlas/fit.py",
+    "atlas/localisation.py",
     "atlas/modes.py",
     "atlas/points.py",
     "atlas/records.py",

@@ -8,7 +8,8 @@ Drawn only for results that recorded estimates (kinds odometry and beacons).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -65,6 +66,56 @@ def belief_layers(
         fill = np.tile(np.asarray(BEACON, np.float32), (len(anchors), 1))
         layers.append(canvas.discs(px, np.full(len(anchors), BEACON_PX), fill))
     return layers
+
+
+@dataclass(frozen=True, slots=True)
+class Beliefs:
+    """A result's recorded estimates and its beacons, as a video draws them.
+
+    Attributes:
+        estimates: (T, N, 2) estimates of the robots' centres, m (numpy or a store's array).
+        anchors: (A, 2) beacons, m.
+    """
+
+    estimates: Any
+    anchors: np.ndarray
+
+    @classmethod
+    def of(cls, result: Result) -> Beliefs | None:
+        """The result's, or None when it recorded no estimates."""
+        if result.estimates is None:
+            return None
+        return cls(result.estimates, anchors_of(result))
+
+    @staticmethod
+    def draw(
+        beliefs: Beliefs | None,
+        canvas: Canvas,
+        view: View,
+        style: Style,
+        k: int,
+        ids: np.ndarray,
+        xy: np.ndarray,
+        radii: np.ndarray,
+    ) -> None:
+        """Draw frame k's rings, links and beacons (nothing when `beliefs` is None).
+
+        Args:
+            beliefs: what to draw, or None.
+            canvas: the frame.
+            view: world-to-pixel map.
+            style: widths.
+            k: the saved frame.
+            ids: (M,) the living robots drawn.
+            xy: (M, 2) their true centres, m.
+            radii: (M,) their drawn radii, m.
+        """
+        if beliefs is None:
+            return
+        believed = np.asarray(beliefs.estimates[k], dtype=float)[ids]
+        ring = float(np.median(radii)) * view.scale if len(ids) else 0.0
+        for layer in belief_layers(canvas, view, style, xy, believed, ring, beliefs.anchors):
+            canvas.draw(layer)
 
 
 def localisation_panels(top: Axes, bottom: Axes, t: np.ndarray, result: Result) -> None:

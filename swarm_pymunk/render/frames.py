@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from swarm_pymunk.render.belief import anchors_of, belief_layers
+from swarm_pymunk.render.belief import Beliefs
 from swarm_pymunk.render.data import (
     ShapeCache,
     ring_radius,
@@ -109,8 +109,6 @@ class FrameRenderer:
         self.ring_radius = ring_radius(scenario)
         self.ranges = Ranges.of(scenario.control)
         self.edges = np.asarray(result.edges, dtype=np.int64).reshape(-1, 2)
-        self.estimates = result.estimates  # (T, N, 2) or None: where robots believe they are
-        self.anchors = anchors_of(result)
         box = bounds if bounds is not None else pad_box(scene_bounds(result, self.shapes))
         size = size if size is not None else scenario.render.size
         self._frame(box, size, style, area, even)
@@ -239,11 +237,7 @@ class FrameRenderer:
             if self.headings is not None:
                 theta = np.asarray(self.headings[k], dtype=float)[ids]
                 c.draw(heading_layer(c, v, s, pos[ids], radii, theta, fill))
-            if self.estimates is not None:
-                believed = np.asarray(self.estimates[k], dtype=float)[ids]
-                ring = float(np.median(radii)) * v.scale if ids.size else 0.0
-                for layer in belief_layers(c, v, s, pos[ids], believed, ring, self.anchors):
-                    c.draw(layer)
+            Beliefs.draw(Beliefs.of(self.result), c, v, s, k, ids, pos[ids], radii)  # estimates
         return alive, dist
 
     def _hud_state(self, k: int, si: int, alive: np.ndarray, dist: np.ndarray) -> HudState:
