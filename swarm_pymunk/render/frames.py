@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from swarm_pymunk.render.belief import Beliefs
 from swarm_pymunk.render.data import (
     ShapeCache,
     obstacle_outline,
@@ -238,6 +239,7 @@ class FrameRenderer:
             if self.headings is not None:
                 theta = np.asarray(self.headings[k], dtype=float)[ids]
                 c.draw(heading_layer(c, v, s, pos[ids], radii, theta, fill))
+            Beliefs.draw(Beliefs.of(self.result), c, v, s, k, ids, pos[ids], radii)  # estimates
         return alive, dist
 
     def _hud_state(self, k: int, si: int, alive: np.ndarray, dist: np.ndarray) -> HudState:

@@ -26,6 +26,7 @@ from swarm_pymunk.laws.potentials import proximity_energy
 from swarm_pymunk.laws.tick_kernels import state_within
 from swarm_pymunk.results.metrics import Tally, energy, frame_series
 from swarm_pymunk.robots.actuation import Actuation
+from swarm_pymunk.robots.localisation import Localiser, belief_series
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.recorder import Frame, FrameSink
 from swarm_pymunk.run.state import TickState
@@ -68,6 +69,8 @@ class Loop:
         blow_up_speed: a robot faster than this (m/s) ends the run (`physics.max_speed`).
         targets: where each target is at a time (moving shapes, blends); default: `shapes`
             as they are.
+        localiser: the robots' pose estimators (`robots.localisation`), or None (they know
+            their pose, or the law draws its white noise itself).
     """
 
     def __init__(
@@ -82,6 +85,7 @@ class Loop:
         recorder: FrameSink,
         blow_up_speed: float,
         targets: Targets | None = None,
+        localiser: Localiser | None = None,
     ):
         self.state = state
         self.clock = clock
@@ -93,6 +97,7 @@ class Loop:
         self.timeline = timeline
         self.recorder = recorder
         self.blow_up_speed = blow_up_speed
+        self.localiser = localiser
         self.tally = Tally()
         self.step = 0
         self.command: ControlOutput | None = None
@@ -134,6 +139,8 @@ class Loop:
             if self.movers is not None:
                 self.movers.push(world)
             world.step()
+            if self.localiser is not None:  # dead reckoning over the step just taken
+                self.localiser.step(state, self.force, getattr(actuation, "wrench", None))
             self.depth = max(self.depth, world.contact_depth())
             if progress is not None:
                 progress.advance(step + 1)
@@ -168,6 +175,8 @@ class Loop:
         """
         check_state(state, self.blow_up_speed)
         state = self.timeline.switch_on_time(state)
+        if self.localiser is not None:
+            self.localiser.tick(state)
         q, v = self.actuation.controlled(state)
         shape = self.targets.at(state.target, state.t)
         command = self.law.command(q, v, state.alive, state.tick, shape, state.target, want_energy)
@@ -239,7 +248,9 @@ class Loop:
             pose=pose(shape.pose_frame),
             lag=lag_of(shape, qa, distance),
         )
-        return Frame(state.t, q, v, alive, self.force, state.theta, series)
+        belief = self.localiser.belief() if self.localiser is not None else None
+        series.update(belief_series(q, alive, belief, law.localisation is None))
+        return Frame(state.t, q, v, alive, self.force, state.theta, series, belief)
 
     def record_final(self) -> None:
         """Record the state now as the last frame (end of run or interruption)."""

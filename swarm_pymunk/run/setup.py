@@ -14,6 +14,7 @@ import numpy as np
 
 from swarm_pymunk.errors import ScenarioError
 from swarm_pymunk.laws.graphs import build_graph, infeasible_edges
+from swarm_pymunk.run.localisation_checks import check_localisation
 from swarm_pymunk.run.loop import Loop
 from swarm_pymunk.run.motions import check_motions, posed_obstacles
 from swarm_pymunk.run.physical import start_overlaps
@@ -67,6 +68,7 @@ def prepare(
     except ValueError as exc:
         raise ScenarioError("robots.start", str(exc)) from None
     _check_start(scenario, start, radii)
+    check_localisation(scenario)
     edges = _proximity_graph(scenario, start)
     shapes = scenario_shapes(scenario, shape_cache)
     check_motions(scenario, shapes)

@@ -34,6 +34,7 @@ from swarm_pymunk.laws.steering import SteerParams
 from swarm_pymunk.laws.steering_forces import Steering
 from swarm_pymunk.results.result import Result
 from swarm_pymunk.robots.actuation import make_actuation
+from swarm_pymunk.robots.localisation import localisation_tracks, make_localiser, own_noise_std
 from swarm_pymunk.run.clock import Clock
 from swarm_pymunk.run.interrupts import GracefulStop
 from swarm_pymunk.run.loop import BlowUp, Loop
@@ -103,8 +104,14 @@ def wire(
     )
     clock = Clock.of(scenario)
     if recorder is None:
+        estimates, covariance = localisation_tracks(scenario)
         recorder = MemoryRecorder(
-            clock.n_frames, n, velocities=scenario.record.velocities, forces=scenario.record.forces
+            clock.n_frames,
+            n,
+            velocities=scenario.record.velocities,
+            forces=scenario.record.forces,
+            estimates=estimates,
+            covariance=covariance,
         )
     compiled = scenario.control.backend == "numba"  # the one reading: every twin follows it
     actuation = make_actuation(
@@ -123,17 +130,24 @@ def wire(
     if any(scenario.robots.velocity):  # every robot starts moving (`robots.velocity`)
         state = state.evolve(v=np.tile(np.asarray(scenario.robots.velocity, dtype=float), (n, 1)))
         engine.write_velocities(state.v)
+    localiser = make_localiser(scenario, setup.start, setup.masses, setup.nominal_mass, rng)
+    law = control_law(scenario, setup, compiled=compiled, movers=movers)
+    if localiser is not None:  # the shape term and the drive act on the belief
+        law.localisation = localiser
+        if hasattr(actuation, "belief"):
+            actuation.belief = localiser
     loop = Loop(
         state,
         clock,
         engine,
-        control_law(scenario, setup, compiled=compiled, movers=movers),
+        law,
         actuation,
         setup.shapes,
         timeline,
         recorder,
         scenario.physics.max_speed,
         targets,
+        localiser,
     )
     loop.movers = movers
     return Run(scenario, setup, loop)
@@ -158,7 +172,8 @@ def control_law(
             Surfaces.from_scenario(still(scenario), scenario.arena),
             compiled,
         )
-    own = Localisation(sensing.self_noise_std, seed) if sensing.self_noise_std > 0 else None
+    std = own_noise_std(scenario)
+    own = Localisation(std, seed) if std > 0 else None
     return ControlLaw(
         control.shape_gain,
         control.damping,
