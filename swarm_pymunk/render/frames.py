@@ -230,16 +230,7 @@ class FrameRenderer:
         if "sensing" in self.show:
             c.draw(sensing_layer(c, v, s, pos[alive], self.ring_radius))
         if "robots" in self.show:
-            ids = np.flatnonzero(alive)
-            fill = robot_colours(self, ids, dist[ids])
-            radii = self.radii[ids]
-            if self.headings is not None:  # large enough to carry a visible tick
-                radii = np.maximum(radii, HEADING_MIN_PX / v.scale)
-            c.draw(robot_layer(c, v, s, pos[ids], radii, fill))
-            if self.headings is not None:
-                theta = np.asarray(self.headings[k], dtype=float)[ids]
-                c.draw(heading_layer(c, v, s, pos[ids], radii, theta, fill))
-            Beliefs.draw(Beliefs.of(self.result), c, v, s, k, ids, pos[ids], radii)  # estimates
+            draw_robots(self, k, pos, np.flatnonzero(alive), dist)
         return alive, dist
 
     def _hud_state(self, k: int, si: int, alive: np.ndarray, dist: np.ndarray) -> HudState:
@@ -262,6 +253,23 @@ class FrameRenderer:
             on=int(np.sum(d <= self.tolerance)),
             target=si,
         )
+
+
+def draw_robots(
+    renderer: FrameRenderer, k: int, pos: np.ndarray, ids: np.ndarray, dist: np.ndarray
+) -> None:
+    """Robots `ids` of saved frame k (positions `pos` (N, 2), m), headings and beliefs."""
+    r = renderer
+    c, v, s = r.canvas, r.view, r.style
+    fill = robot_colours(r, ids, dist[ids])
+    radii = r.radii[ids]
+    if r.headings is not None:  # large enough to carry a visible tick
+        radii = np.maximum(radii, HEADING_MIN_PX / v.scale)
+    c.draw(robot_layer(c, v, s, pos[ids], radii, fill))
+    if r.headings is not None:
+        theta = np.asarray(r.headings[k], dtype=float)[ids]
+        c.draw(heading_layer(c, v, s, pos[ids], radii, theta, fill))
+    Beliefs.draw(Beliefs.of(r.result), c, v, s, k, ids, pos[ids], radii)  # estimates
 
 
 def draw_what_moves(renderer: FrameRenderer, k: int, si: int) -> None:

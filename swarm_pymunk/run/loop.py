@@ -15,7 +15,7 @@ nothing else but the current `TickState`, the last step's force and the run's ta
 from __future__ import annotations
 
 import math
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -216,17 +216,7 @@ class Loop:
             s, qa, va, vca = s[alive], q[alive], v[alive], vc[alive]
         else:
             qa, va, vca = q, v, vc
-        phi_s = float(np.sum(s * s))
-        laws = law.pairs.laws
-        e = energy(
-            phi_s,
-            law.shape_gain,
-            pairs.repulsion_energy,
-            proximity_energy(qc, alive, laws.proximity, laws.edges),
-            vca,
-        )
-        if obstacle is not None:
-            e += obstacle.energy
+        e = frame_energy(law, s, qc, vca, alive, pairs, obstacle)
         nearest = pairs.min_distance if qc is q else math.inf
         if not math.isfinite(nearest):  # exact only below the reach of the pair search
             guess = 1.5 * self._nearest if math.isfinite(self._nearest) else 1.0
@@ -259,6 +249,32 @@ class Loop:
         if last is not None and last == state.t and self.clock.record_due(self.step):
             return
         self.recorder.append(self.frame(state, None))
+
+
+def frame_energy(
+    law: ControlLaw,
+    s: np.ndarray,
+    qc: np.ndarray,
+    vc: np.ndarray,
+    alive: np.ndarray,
+    pairs: Any,
+    obstacle: Any,
+) -> float:
+    """E of eq. 8 (J/kg): shape, pair and obstacle potentials of the living robots' points.
+
+    `s`, `vc`: the living robots' s (M,) and velocities (M, 2); `qc` (N, 2), `alive` (N,).
+    """
+    laws = law.pairs.laws
+    e = energy(
+        float(np.sum(s * s)),
+        law.shape_gain,
+        pairs.repulsion_energy,
+        proximity_energy(qc, alive, laws.proximity, laws.edges),
+        vc,
+    )
+    if obstacle is not None:
+        e += obstacle.energy
+    return e
 
 
 def check_state(state: TickState, max_speed: float) -> None:

@@ -43,7 +43,7 @@ from swarm_pymunk.run.outcome import not_started_result, run_result
 from swarm_pymunk.run.physical import world_records
 from swarm_pymunk.run.recorder import FrameSink, MemoryRecorder, StreamRecorder, scenario_tracks
 from swarm_pymunk.run.setup import Run, Setup, prepare
-from swarm_pymunk.run.state import initial_state
+from swarm_pymunk.run.state import TickState, initial_state
 from swarm_pymunk.run.targets import Targets
 from swarm_pymunk.run.timeline import Timeline
 from swarm_pymunk.schema.scenario import Scenario
@@ -88,7 +88,6 @@ def wire(
     recorder: FrameSink | None = None,
 ) -> Run:
     """The loop's parts for a prepared run, connected (frames kept in memory by default)."""
-    n = scenario.robots.count
     for shape in setup.shapes:  # sample each target's ∂S now, not inside the first frame
         shape.boundary_curves()
     targets = Targets.of(scenario, setup.shapes)
@@ -104,15 +103,7 @@ def wire(
     )
     clock = Clock.of(scenario)
     if recorder is None:
-        estimates, covariance = localisation_tracks(scenario)
-        recorder = MemoryRecorder(
-            clock.n_frames,
-            n,
-            velocities=scenario.record.velocities,
-            forces=scenario.record.forces,
-            estimates=estimates,
-            covariance=covariance,
-        )
+        recorder = memory_recorder(scenario, clock)
     compiled = scenario.control.backend == "numba"  # the one reading: every twin follows it
     actuation = make_actuation(
         scenario,
@@ -123,19 +114,10 @@ def wire(
         compiled=compiled,
     )
     state = initial_state(setup.start, actuation.width)
-    engine = (world or make_world)(scenario, setup)
-    movers = MovingObstacles.of(scenario, compiled=compiled)
-    if movers is not None:  # kinematic bodies of their own, moved every step
-        engine.add_kinematic(movers.bodies)  # type: ignore[attr-defined]
-    if any(scenario.robots.velocity):  # every robot starts moving (`robots.velocity`)
-        state = state.evolve(v=np.tile(np.asarray(scenario.robots.velocity, dtype=float), (n, 1)))
-        engine.write_velocities(state.v)
+    engine, movers, state = _engine(scenario, setup, state, world, compiled)
     localiser = make_localiser(scenario, setup.start, setup.masses, setup.nominal_mass, rng)
     law = control_law(scenario, setup, compiled=compiled, movers=movers)
-    if localiser is not None:  # the shape term and the drive act on the belief
-        law.localisation = localiser
-        if hasattr(actuation, "belief"):
-            actuation.belief = localiser
+    _act_on_belief(localiser, law, actuation)
     loop = Loop(
         state,
         clock,
@@ -151,6 +133,43 @@ def wire(
     )
     loop.movers = movers
     return Run(scenario, setup, loop)
+
+
+def memory_recorder(scenario: Scenario, clock: Clock) -> MemoryRecorder:
+    """Frames kept in memory, with the tracks the scenario records."""
+    estimates, covariance = localisation_tracks(scenario)
+    return MemoryRecorder(
+        clock.n_frames,
+        scenario.robots.count,
+        velocities=scenario.record.velocities,
+        forces=scenario.record.forces,
+        estimates=estimates,
+        covariance=covariance,
+    )
+
+
+def _act_on_belief(localiser: Any, law: ControlLaw, actuation: Any) -> None:
+    """The shape term and the drive act on the robots' estimates (no-op when they know)."""
+    if localiser is None:
+        return
+    law.localisation = localiser
+    if hasattr(actuation, "belief"):
+        actuation.belief = localiser
+
+
+def _engine(
+    scenario: Scenario, setup: Setup, state: TickState, world: WorldFactory | None, compiled: bool
+) -> tuple[Any, MovingObstacles | None, TickState]:
+    """The run's world with its moving obstacles, and the state with `robots.velocity`."""
+    engine = (world or make_world)(scenario, setup)
+    movers = MovingObstacles.of(scenario, compiled=compiled)
+    if movers is not None:  # kinematic bodies of their own, moved every step
+        engine.add_kinematic(movers.bodies)  # type: ignore[attr-defined]
+    if any(scenario.robots.velocity):  # every robot starts moving (`robots.velocity`)
+        n = len(setup.start)
+        state = state.evolve(v=np.tile(np.asarray(scenario.robots.velocity, dtype=float), (n, 1)))
+        engine.write_velocities(state.v)
+    return engine, movers, state
 
 
 def control_law(
