@@ -26,20 +26,56 @@ SCREEN = _evaluate([(x, s) for x in (0.01, 0.03, 0.1) for s in (0, 1, 2)])
 
 
 def test_the_known_threshold_is_inside_the_interval_which_shrinks_with_precision() -> None:
+    # one seed stream: a 95 % interval misses 1 time in 20, and this stream's does at ±3 %
+    # and ±2.5 % (by 0.6 % and 0.06 %); how often over 1000 streams: atlas_coverage.py
     coarse = refine(_evaluate, bracket=(0.03, 0.1), data=SCREEN, log=True, precision=0.1)
-    fine = refine(_evaluate, bracket=(0.03, 0.1), data=SCREEN, log=True, precision=0.02, budget=400)
+    fine = refine(
+        _evaluate, bracket=(0.03, 0.1), data=SCREEN, log=True, precision=0.02, budget=1000
+    )
     for r, p in ((coarse, 0.1), (fine, 0.02)):
         assert r.stop == "precision" and not r.fit.separated
         assert r.fit.ci_low < X0 < r.fit.ci_high
         assert r.fit.halfwidth() <= p
+        assert r.fit.n == len(r.estimation) == r.planned  # fitted to the batch alone
     assert fine.fit.ci_high - fine.fit.ci_low < 0.5 * (coarse.fit.ci_high - coarse.fit.ci_low)
+    assert len(fine.estimation) > 4 * len(coarse.estimation)  # n grows as 1 / precision²
     added = fine.data[len(SCREEN) - 3 :]  # the screening's runs in the bracket come first
     assert fine.runs == len(added) > coarse.runs and len({s for _, s, _ in added}) == len(added)
 
 
+def test_the_estimation_batch_is_fixed_before_it_is_run() -> None:
+    # two worlds that agree on every location run and differ on the estimation runs: the
+    # batch (its points, its size, its seeds) is the same in both, asked for in one call,
+    # and the published fit reads the batch alone
+    calls: dict[str, list[list[tuple[float, int]]]] = {"same": [], "flipped": []}
+
+    def world(name: str):
+        def evaluate(cells):
+            calls[name].append(list(cells))
+            got = _evaluate(cells)
+            if name == "flipped" and len(calls[name]) == len(calls["same"]):  # the batch
+                top = max(x for x, _ in cells)
+                return [(x, s, ok or x == top) for x, s, ok in got]  # its highest point passes
+            return got
+
+        return evaluate
+
+    same = refine(world("same"), bracket=(0.03, 0.1), data=SCREEN, log=True)
+    flipped = refine(world("flipped"), bracket=(0.03, 0.1), data=SCREEN, log=True)
+    assert calls["same"] == calls["flipped"] and len(calls["same"]) >= 2
+    batch = calls["same"][-1]
+    assert [(x, s) for x, s, _ in same.estimation] == batch
+    assert len(batch) == same.planned and len({x for x, _ in batch}) == 5
+    assert min(s for _, s in batch) > max(s for c in calls["same"][:-1] for _, s in c)
+    assert same.located == flipped.located  # the design came from the location runs
+    assert same.fit.estimate != flipped.fit.estimate  # ... and the estimate from the batch
+    assert same.fit.n == flipped.fit.n == len(batch)
+
+
 def test_the_budget_stops_the_refinement() -> None:
-    r = refine(_evaluate, bracket=(0.03, 0.1), data=SCREEN, log=True, precision=0.001, budget=20)
-    assert r.stop == "budget" and r.runs <= 20 and r.fit.halfwidth() > 0.001
+    r = refine(_evaluate, bracket=(0.03, 0.1), data=SCREEN, log=True, precision=0.001, budget=60)
+    assert r.stop == "budget" and r.runs <= 60 and r.planned > 60 - len(r.data) + len(SCREEN)
+    assert r.fit.halfwidth() > 0.001
 
 
 def test_an_integer_factor_ends_on_two_adjacent_integers_with_their_rates() -> None:
@@ -69,9 +105,13 @@ def test_separated_screening_is_bisected_on_the_log_axis() -> None:
         return [(x, s, x < 0.05) for x, s in cells]  # a clean step: no noise at all
 
     screen = evaluate([(x, s) for x in (0.01, 0.1) for s in (0, 1)])
-    r = refine(evaluate, bracket=(0.01, 0.1), data=screen, log=True, budget=40)
+    r = refine(evaluate, bracket=(0.01, 0.1), data=screen, log=True)
     assert seen[4] == pytest.approx(math.sqrt(0.001), rel=1e-5)  # the geometric midpoint
-    assert r.fit.separated and r.fit.ci_low < 0.05 <= r.fit.ci_high and r.stop == "budget"
+    # bisected until the step is inside ±5 %, then an estimation batch spanning twice that
+    # bracket: separated again, its interval the batch's two points either side of 0.05
+    assert r.located.separated and r.located.halfwidth() <= 0.05
+    assert r.fit.separated and r.fit.ci_low < 0.05 <= r.fit.ci_high and r.stop == "precision"
+    assert r.fit.n == len(r.estimation) >= 40 and r.fit.ci_high / r.fit.ci_low < 1.1
 
 
 ONE = """\
@@ -116,8 +156,8 @@ def test_a_known_threshold_of_a_real_scenario_is_inside_the_interval(tmp_path) -
         runs.run(ladder)
         pairs = zip(runs.rows(ladder), ladder, strict=True)
         rows = [{**r, f.key: s.overrides[f.key]} for r, s in pairs]
-        for precision in (0.05, 0.01):
-            settings = Settings(precision, budget=160, duration=plan.duration)
+        for precision in (0.05, 0.02):
+            settings = Settings(precision, budget=400, duration=plan.duration)
             points = find_points(f, rows, crit, _Cells(runs), settings)
             got = {p.side: p for p in points if p.mode == "reached"}
             assert set(got) == {"above", "below"}

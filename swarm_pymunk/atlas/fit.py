@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq, minimize, minimize_scalar
 
-__all__ = ["CHI2_95", "Fit", "fit_logistic", "loglik", "separation"]
+__all__ = ["CHI2_95", "Fit", "fit_logistic", "loglik", "separation", "slope_low"]
 
 CHI2_95 = 3.841458820694124
 """χ² quantile of one degree of freedom at 0.95 (scipy.stats.chi2.ppf(0.95, 1))."""
@@ -197,3 +197,41 @@ def fit_logistic(  # long: the fit, then the two ends of the interval
         _unaxis(u50, log), _unaxis(ends[0], log), _unaxis(ends[1], log), b, False,
         (open_[0], open_[1]), len(u), log,
     )  # fmt: skip
+
+
+def slope_low(fit: Fit, x: Sequence[float], y: Sequence[float], level: float = 1.0) -> float:
+    """The smallest |b| whose profile is within `level` / 2 of the best (1.0: about 1 σ).
+
+    The lower end of the slope's profile-likelihood interval, max over u50 of ℓ(u50, b) for
+    each b, per axis unit: a slope the data cannot rule out, shallower than the fitted one.
+    Few runs near a steep transition make |b̂| too steep more often than not; designs sized
+    with this bound are not. `fit` is fit_logistic's of the same runs (not separated).
+
+    Args:
+        fit: the fit of x, y.
+        x: (n,) factor values (as for fit_logistic).
+        y: (n,) outcomes 0/1.
+        level: the likelihood-ratio statistic's bound (χ²₁ quantile).
+    """
+    u, yy = _axis(np.asarray(x, dtype=float), fit.log), np.asarray(y, dtype=float)
+    b_hat = abs(fit.slope)
+    if not math.isfinite(b_hat) or b_hat == 0:
+        return b_hat
+    sign = -1.0 if fit.slope < 0 else 1.0
+    span = max(float(np.ptp(u)), 1e-12)
+
+    def profile(beta: float) -> float:  # max over u50 within the data's range ± its span
+        res = minimize_scalar(
+            lambda c: -loglik(u, yy, c, sign * beta),
+            bounds=(u.min() - span, u.max() + span), method="bounded",
+            options={"xatol": 1e-9 * span},
+        )  # fmt: skip
+        return -float(res.fun)
+
+    l_max = profile(b_hat)
+    floor = 1e-3 * b_hat
+    low = 2.0 * (l_max - profile(floor)) - level
+    if not low > 0:  # a curve 1000× flatter fits as well (or NaN): no lower bound
+        return floor
+    return float(brentq(lambda b: 2.0 * (l_max - profile(b)) - level, floor, b_hat,
+                        xtol=1e-6 * b_hat))  # fmt: skip

@@ -57,9 +57,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--budget",
         type=_runs,
-        default=60,
+        default=120,
         metavar="RUNS",
-        help="most refinement runs per breaking point (default 60; 0: the ladder only)",
+        help="most refinement runs per breaking point (default 120; 0: the ladder only)",
     )
     parser.add_argument(
         "--no-duration-check",

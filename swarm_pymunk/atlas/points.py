@@ -39,7 +39,7 @@ class Settings:
     """How far to refine: `precision` (relative half-width), `budget` (runs per point)."""
 
     precision: float = 0.05
-    budget: int = 60
+    budget: int = 120
     batch: int = 4
     duration: float = 0.0
     duration_check: bool = True

@@ -134,7 +134,7 @@ def run_atlas(  # long: the three stages in order, each a few lines
     videos: bool = True,
     only: list[str] | None = None,
     precision: float = 0.05,
-    budget: int = 60,
+    budget: int = 120,
     duration_check: bool = True,
 ) -> AtlasResult:
     """Run (or resume) the atlas of a scenario and write atlas.html and atlas.png.
