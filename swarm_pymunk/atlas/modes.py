@@ -29,7 +29,16 @@ import numpy as np
 if TYPE_CHECKING:
     from swarm_pymunk.schema.scenario import Scenario
 
-__all__ = ["Criterion", "NOISE_KEYS", "criteria_for", "derived", "judge"]
+__all__ = [
+    "Criterion",
+    "NOISE_KEYS",
+    "combined",
+    "criteria_for",
+    "derived",
+    "judge",
+    "judged",
+    "thresholds",
+]
 
 NOISE_KEYS = ("sensing.noise_std", "sensing.self_noise_std", "control.actuator_noise_std")
 """Factors whose runs never come to rest: `steady: auto` judges them by the band."""
@@ -95,6 +104,35 @@ def judge(row: dict[str, Any], criteria: list[Criterion]) -> dict[str, bool]:
     """Each mode -> met, for one run's row, and 'all': every criterion met."""
     out = {c.mode: c.passes(row) for c in criteria}
     out["all"] = all(out.values())
+    return out
+
+
+def combined(*criteria: list[Criterion]) -> list[Criterion]:
+    """The criteria of runs that set several factors at once (a pair, a grid).
+
+    Every mode of any of the lists, once; when one factor's runs are judged by the band (a
+    noise factor), so are the pair's: a swarm that never comes to rest is not judged by rest.
+    """
+    out: dict[str, Criterion] = {}
+    for crit in criteria:
+        for c in crit:
+            out.setdefault(c.mode, c)
+    if "in_band" in out:
+        out.pop("at_rest", None)
+    return list(out.values())
+
+
+def judged(rows: list[dict[str, Any]], criteria: list[Criterion]) -> list[dict[str, Any]]:
+    """The rows, each with 'success' set to every criterion met (`judge`'s 'all')."""
+    return [{**r, "success": judge(r, criteria)["all"]} for r in rows]
+
+
+def thresholds(criteria: list[Criterion]) -> dict[str, dict[str, float]]:
+    """The criteria as sweep success thresholds, metric -> {min, max}: why a run failed."""
+    out: dict[str, dict[str, float]] = {}
+    for c in criteria:
+        bounds = {k: v for k, v in (("min", c.low), ("max", c.high)) if v is not None}
+        out[c.metric] = bounds
     return out
 
 

@@ -110,10 +110,15 @@ def _videos(result: AtlasResult) -> str:
 
 def _method(result: AtlasResult) -> str:
     plan = result.plan
+    modes: dict[str, Any] = {}
+    for crit in result.criteria.values():
+        for c in crit:
+            modes.setdefault(c.mode, c)
     success = ", ".join(
-        f"{k} {'>= ' + format(v['min'], 'g') if 'min' in v else ''}"
-        f"{'<= ' + format(v['max'], 'g') if 'max' in v else ''}"
-        for k, v in plan.success.items()
+        f"{c.label} ({c.metric} "
+        f"{'>= ' + format(c.low, '.4g') if c.low is not None else ''}"
+        f"{'<= ' + format(c.high, '.4g') if c.high is not None else ''})"
+        for c in modes.values()
     )
     quick = (
         " <b>Quick atlas</b>: the same ranges with fewer levels, two seeds per cell and one "
@@ -124,8 +129,10 @@ def _method(result: AtlasResult) -> str:
     return (
         f"<p>{len(plan.seeds)} seeds per cell, {plan.duration:g} s simulated per run; fixed "
         f"overrides {html.escape(str(plan.fixed) if plan.fixed else 'none')}.{quick} A run "
-        f"<b>succeeds</b> when it completed and {html.escape(success)} (converged_time >= 0: "
-        "at rest on ∂S by the end).</p>"
+        f"<b>succeeds</b> when it completed and met every criterion of the scenario's "
+        f"<code>metrics.success</code> that applies to it: {html.escape(success)}; with "
+        "steady: auto the noise factors' runs are judged by the band instead of rest, and so "
+        "are a pair's or a grid's runs when one of its factors is.</p>"
         f"<p class='note'>{html.escape(_definitions())}</p>"
         f"<p class='note'>{result.total} runs ({result.ran} run now, {result.resumed} found in "
         f"the store), {result.wall_time:.0f} s. Every row: <code>results.csv</code>.</p>"

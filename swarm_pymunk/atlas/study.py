@@ -18,7 +18,7 @@ from typing import Any
 
 from swarm_pymunk.atlas.analysis import breaking_points, interaction, level_stats
 from swarm_pymunk.atlas.design import Factor, Plan, edge_level, factors_for, plan_for
-from swarm_pymunk.atlas.modes import criteria_for, derived, judge
+from swarm_pymunk.atlas.modes import combined, criteria_for, derived, judge, judged, thresholds
 from swarm_pymunk.atlas.page import write_page
 from swarm_pymunk.atlas.points import Settings
 from swarm_pymunk.atlas.records import AtlasResult, FactorResult, Grid, Pair
@@ -231,9 +231,8 @@ def _stage1(runs: _Runs, factors: list[Factor], result: AtlasResult) -> list[Run
             for r in mine
             if r.run_id in every_row
         }
-        levels = [
-            level_stats(v, _select(mine, rows, {f.key: v}), runs.plan.success) for v in f.levels
-        ]
+        why = thresholds(crit)
+        levels = [level_stats(v, _select(mine, rows, {f.key: v}), why) for v in f.levels]
         table = [{**rows[r.run_id], f.key: r.overrides[f.key]} for r in mine if r.run_id in rows]
         note = describe(f.label, factor_effect(table, f.key), key=f.key)
         result.factors.append(FactorResult(f, levels, breaking_points(f, levels), note))
@@ -256,8 +255,10 @@ def _stage2(runs: _Runs, result: AtlasResult) -> list[RunSpec]:
     every = [r for *_, rs in cells for r in rs]
     if every:
         runs.run(every)
-    rows = {r["run_id"]: r for r in runs.rows(every)}
+    stored = runs.rows(every)
     for a, ea, b, eb, rs in cells:
+        crit = combined(result.criteria[a.name], result.criteria[b.name])
+        rows = {r["run_id"]: r for r in judged(stored, crit)}  # metrics.success's modes
         sel = [
             _select(rs, rows, {a.key: va, b.key: vb})
             for va, vb in ((a.nominal, b.nominal), (ea, b.nominal), (a.nominal, eb), (ea, eb))
@@ -282,8 +283,10 @@ def _stage3(runs: _Runs, result: AtlasResult) -> list[RunSpec]:
     every = [r for _, rs in grids for r in rs]
     if every:
         runs.run(every)
-    rows = {r["run_id"]: r for r in runs.rows(every)}
+    stored = runs.rows(every)
     for p, rs in grids:
+        crit = combined(result.criteria[p.a.name], result.criteria[p.b.name])
+        rows = {r["run_id"]: r for r in judged(stored, crit)}  # metrics.success's modes
         rates = [
             [
                 level_stats(None, _select(rs, rows, {p.a.key: va, p.b.key: vb})).rate
