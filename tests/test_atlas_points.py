@@ -30,7 +30,8 @@ metrics: {tolerance: 0.1, speed_tolerance: 0.05}
 RECORD = {
     "factor", "key", "mode", "side", "estimate", "ci_low", "ci_high", "separated", "open",
     "bracket", "seeds", "runs", "refinement_runs", "stop", "levels", "duration_sensitive",
-    "duration_estimate", "headline", "duration",
+    "duration_estimate", "headline", "duration", "estimation_runs", "estimation_planned",
+    "estimation_levels",
 }  # fmt: skip
 
 

@@ -46,7 +46,7 @@ def _unit(f: Factor) -> str:
 
 
 def _one(p: BreakingPoint) -> str:
-    """'> 0.021 (95 % CI 0.020–0.023, 46 runs of 40 seeds)' or the integer bracket."""
+    """'> 0.021 (95 % CI 0.020–0.023, fitted to ... 40 runs; ...)' or the integer bracket."""
     f, sign = p.factor, ">" if p.side == "above" else "<"
     if p.refined.integer is not None:
         k, k1 = p.refined.integer
@@ -60,6 +60,8 @@ def _one(p: BreakingPoint) -> str:
     lo, hi = p.interval
     v, a, b = cite(p.estimate, lo, hi)
     n = f"{len(p.refined.data)} runs of {p.refined.seeds} seeds"
+    if p.refined.estimation:
+        n = f"fitted to an estimation batch of {len(p.refined.estimation)} runs; {n} in all"
     if p.fit is None or p.fit.separated:
         return (
             f"{sign} {v}{_unit(f)}, between {a} and {b} (every run on one side met it, none on "

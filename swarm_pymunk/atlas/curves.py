@@ -1,9 +1,11 @@
 """The page's breaking-point section: each point's fitted curve over its runs, and a table.
 
-Per breaking point, one panel: success fraction of the runs at each tried value (dots, area
-∝ runs, the count written beside), the fitted logistic curve (blue; a step when the runs are
-separated), its 95 % interval (shaded) and estimate (red line), and the refit of the runs
-rerun at 2.5× the duration (orange dashed) where the check ran. x is log where the fit is.
+Per breaking point, one panel: success fraction of the estimation batch's runs at each of
+its values (black dots, area ∝ runs, the count written beside; grey rings: the screening's
+and the location stage's runs, which the fit does not read), the fitted logistic curve
+(blue; a step when the runs are separated), its 95 % interval (shaded) and estimate (red
+line), and the refit of the runs rerun at 2.5× the duration (orange dashed) where the check
+ran. x is log where the fit is.
 """
 
 from __future__ import annotations
@@ -26,10 +28,17 @@ __all__ = ["point_panel", "points_html"]
 
 def point_panel(ax: Any, p: BreakingPoint) -> None:
     """Draw one breaking point into `ax` (see the module docstring)."""
-    rates = side_rates(p.refined.data)
+    fitted = p.refined.estimation or p.refined.data  # what the curve was fitted to
+    rates = side_rates(fitted)
     xs = np.array(sorted(rates))
     frac = np.array([rates[x][0] / rates[x][1] for x in xs])
     n = np.array([rates[x][1] for x in xs])
+    if p.refined.estimation:  # the screening's and the location's runs, in grey
+        before = side_rates(p.refined.data[: len(p.refined.data) - len(p.refined.estimation)])
+        bx = np.array(sorted(before))
+        bf = np.array([before[x][0] / before[x][1] for x in bx])
+        bn = np.array([before[x][1] for x in bx])
+        ax.scatter(bx, bf, s=12 + 6 * bn, facecolors="none", edgecolors="0.55", zorder=2)
     log = p.fit.log if p.fit is not None else False
     lo, hi = p.refined.bracket
     if log:
@@ -111,10 +120,12 @@ def points_html(result: AtlasResult) -> str:
             img_tag(png_bytes(draw, 3.3 * cols, 2.6 * rows + 0.4), f"{name} breaking points")
         )
     note = (
-        "<p class='note'>Dots: success fraction of the runs at each tried value (the number: "
-        "runs); blue: the fitted logistic curve; red: estimate and 95 % interval (profile "
-        f"likelihood; the bracket where the runs are separated); orange dashed: the refit at "
-        f"{DURATION_FACTOR:g}× the duration. Every value in <code>breaking_points.json</code>."
+        "<p class='note'>Black dots: success fraction of the estimation batch's runs at each "
+        "of its values (the number: runs), the only runs the curve is fitted to; grey rings: "
+        "the screening's and the location stage's runs; blue: the fitted logistic curve; red: "
+        "estimate and 95 % interval (profile likelihood; the bracket where the runs are "
+        f"separated); orange dashed: the refit at {DURATION_FACTOR:g}× the duration. Every "
+        "value in <code>breaking_points.json</code>."
         "</p>"
     )
     return table + note + "".join(figs)

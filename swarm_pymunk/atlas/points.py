@@ -136,6 +136,11 @@ class BreakingPoint:
             "refinement_runs": self.refined.runs,
             "stop": self.refined.stop,
             "levels": [[_j(x), k, n] for x, (k, n) in sorted(rates.items())],
+            "estimation_runs": len(self.refined.estimation),
+            "estimation_planned": self.refined.planned,
+            "estimation_levels": [
+                [_j(x), k, n] for x, (k, n) in sorted(side_rates(self.refined.estimation).items())
+            ],
             "duration_sensitive": self.duration_sensitive,
             "duration_estimate": _j(self.duration_estimate),
             "headline": self.headline,
