@@ -83,7 +83,9 @@ def _axis(x: np.ndarray, log: bool) -> np.ndarray:
 
 
 def _unaxis(u: float, log: bool) -> float:
-    return float(10**u) if log else float(u)
+    if log:
+        return 10.0 ** float(u) if u < 308 else math.inf  # an estimate far off the data
+    return float(u)
 
 
 def _sigmoid(z: np.ndarray) -> np.ndarray:
