@@ -31,7 +31,7 @@ RECORD = {
     "factor", "key", "mode", "side", "estimate", "ci_low", "ci_high", "separated", "open",
     "bracket", "seeds", "runs", "refinement_runs", "stop", "levels", "duration_sensitive",
     "duration_estimate", "headline", "duration", "estimation_runs", "estimation_planned",
-    "estimation_levels",
+    "estimation_levels", "duration_interval", "duration_beyond",
 }  # fmt: skip
 
 

@@ -200,3 +200,31 @@ def test_the_interval_covers_the_truth_in_about_95_percent_of_replications() -> 
 
     coverage = np.mean([replicate(k) for k in range(100)])
     assert 0.91 <= coverage <= 1.0
+
+
+def test_a_breaking_point_that_moves_with_the_run_length_is_followed_and_flagged() -> None:
+    # success iff ln x < ln(X0 · g(duration)) + SIGMA z_seed: the 50 % point is X0 at 120 s
+    # and 2 X0 at 300 s, beyond every cell the duration check reruns beside X0
+    from swarm_pymunk.atlas.design import Factor
+    from swarm_pymunk.atlas.modes import Criterion
+    from swarm_pymunk.atlas.points import Settings, find_points
+
+    f = Factor("ground_friction", "μ", "physics.ground_friction", (0.0, 0.01, 0.03, 0.1), 0.0)
+
+    def rows(_f, cells, duration):
+        x50 = X0 * (2.0 if duration > 200 else 1.0)
+        met = [x == 0 or math.log(x) < math.log(x50) + SIGMA * _z(s) for x, s in cells]
+        return [
+            {"status": "completed", "seed": s, f.key: x, "boundary_error_max": 0.05 if ok else 0.5}
+            for (x, s), ok in zip(cells, met, strict=True)
+        ]
+
+    ladder = rows(f, [(x, s) for x in f.levels for s in (0, 1, 2)], 120.0)
+    crit = [Criterion("reached", "reached ∂S", "boundary_error_max", high=0.1)]
+    (p, _all) = find_points(f, ladder, crit, rows, Settings(duration=120.0))
+    assert p.fit.ci_low < X0 < p.fit.ci_high and p.refined.bracket == (0.03, 0.1)
+    assert p.duration_changed > 0 and p.duration_fit is not None
+    assert p.duration_interval is not None and p.duration_sensitive is True
+    lo, hi = p.duration_interval
+    assert p.fit.ci_high < lo <= 2 * X0 <= hi
+    assert p.record()["duration_estimate"] == p.duration_value > p.fit.ci_high

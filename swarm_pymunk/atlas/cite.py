@@ -79,9 +79,16 @@ def _duration(p: BreakingPoint) -> str:
     at, longer = f"{t:g} s", f"{t * DURATION_FACTOR:g} s"
     if p.duration_estimate is None:
         met = "every one" if p.duration_rate >= 0.5 else "none"
-        return f"; depends on run length: at {longer}, {met} of the runs beside it meets it"
+        text = f"; depends on run length: at {longer}, {met} of the runs beside it meets it"
+        if p.duration_beyond is not None:
+            text += f", nor does the crossing lie before {p.duration_beyond:g}"
+        return text
     lo, hi = p.interval
     v, w, _ = cite(p.estimate, lo, hi)[0], cite(p.duration_estimate, lo, hi)[0], None
+    if p.duration_sensitive and p.duration_interval is not None:
+        a, b = p.duration_interval
+        w, a, b = cite(p.duration_estimate, a, b)
+        return f"; depends on run length: {v} at {at}, {w} ({a}–{b}, bisected) at {longer}"
     if p.duration_sensitive:
         return f"; depends on run length: {v} at {at}, {w} at {longer}"
     return f"; the same at {longer} ({w})"

@@ -30,6 +30,10 @@ DURATION_FACTOR = 2.5
 
 JSON_NAME = "breaking_points.json"
 
+FOLLOW_ROUNDS = 4
+"""Bisection rounds (4 longer runs each) the duration check may add to follow a crossing that
+left the cells it reran (`_follow`)."""
+
 Rows = Callable[[Factor, list[tuple[Any, int]], float], list[dict[str, Any]]]
 """rows(factor, [(value, seed)], duration) -> the runs' rows (run if the store lacks them)."""
 
@@ -58,6 +62,10 @@ class BreakingPoint:
         duration_rate: fraction of those runs that met the mode (NaN: not checked).
         duration_value: the estimate at the longer duration (`_check_duration`), or None.
         duration_changed: reruns whose outcome differs from the same cell's shorter run.
+        duration_interval: the longer runs' interval when the crossing was followed out of
+            the rerun cells (`_follow`), else None.
+        duration_beyond: the screening level the crossing lies beyond at the longer
+            duration (every longer run there had the reruns' outcome too), else None.
         headline: this mode breaks first on this side of this factor.
     """
 
@@ -71,6 +79,8 @@ class BreakingPoint:
     duration_rate: float = math.nan
     duration_value: float | None = None
     duration_changed: int = 0
+    duration_interval: tuple[float, float] | None = None
+    duration_beyond: float | None = None
     headline: bool = False
     extra: dict[str, Any] = field(default_factory=dict)
 
@@ -143,6 +153,10 @@ class BreakingPoint:
             ],
             "duration_sensitive": self.duration_sensitive,
             "duration_estimate": _j(self.duration_estimate),
+            "duration_interval": (
+                [_j(v) for v in self.duration_interval] if self.duration_interval else None
+            ),
+            "duration_beyond": _j(self.duration_beyond),
             "headline": self.headline,
             **self.extra,
         }
@@ -257,6 +271,50 @@ def _check_duration(point: BreakingPoint, evaluate: Any, settings: Settings) -> 
         u = (lambda v: math.log10(v)) if log else (lambda v: v)
         moved = u(point.estimate) + u(point.duration_fit.estimate) - u(before.estimate)
         point.duration_value = 10**moved if log else moved
+    elif point.duration_fit is None and not point.integer:
+        _follow(point, long, evaluate, settings)
+
+
+def _follow(point: BreakingPoint, long: list[Outcome], evaluate: Any, settings: Settings) -> None:
+    """Every rerun came out one way: follow the crossing out of the rerun cells (longer runs).
+
+    All met: the crossing moved toward the screening's failing level, so that level is run
+    with the rerun seeds; where some fail there, the span between the farthest rerun value
+    and it is bisected with the same seeds (at most FOLLOW_ROUNDS rounds, until within the
+    precision), and the runs in the last bracket are fitted. All failed: the same toward the
+    last passing level. The crossing beyond that level as well: no estimate (None). The
+    estimate is of the location kind (its runs chosen as they came), kept with its interval
+    (duration_interval) for the finding; the refined interval stays the one to cite.
+    """
+    duration = settings.duration * DURATION_FACTOR
+    met = long[0][2]
+    lo, hi = point.refined.bracket
+    toward_fail = (point.side == "above") == met  # the crossing lies above the reruns
+    xs = [x for x, _, _ in long]
+    near, end = (max(xs), hi) if toward_fail else (min(xs), lo)
+    seeds = sorted({s for x, s, _ in long if x == near})  # paired: the nearest cell's seeds
+    runs = [d for d in long if d[0] == near] + evaluate([(end, s) for s in seeds], duration)
+    if all(ok == met for _, _, ok in runs):
+        point.duration_beyond = end  # past the screening's level as well
+        return
+    log = point.fit.log if point.fit is not None else False
+    a, b = near, end
+    for _ in range(FOLLOW_ROUNDS):
+        if abs(b - a) <= settings.precision * abs(a + b):
+            break
+        m = math.sqrt(a * b) if log and a > 0 and b > 0 else 0.5 * (a + b)
+        got = evaluate([(float(f"{m:.6g}"), s) for s in seeds], duration)
+        runs += got
+        same = sum(ok == met for _, _, ok in got) >= 0.5 * len(got)  # still the reruns' way
+        a, b = (m, b) if same else (a, m)
+    inside = [d for d in runs if min(a, b) <= d[0] <= max(a, b)]
+    f = fit_logistic([x for x, _, _ in inside], [float(ok) for *_, ok in inside], log=log)
+    if f is None:
+        f = fit_logistic([x for x, _, _ in runs], [float(ok) for *_, ok in runs], log=log)
+    if f is not None:
+        point.duration_fit = f
+        point.duration_value = f.estimate
+        point.duration_interval = (f.ci_low, f.ci_high)
 
 
 def _mark_headlines(points: list[BreakingPoint]) -> None:
