@@ -302,8 +302,8 @@ def _follow(point: BreakingPoint, long: list[Outcome], evaluate: Any, settings: 
     for _ in range(FOLLOW_ROUNDS):
         if abs(b - a) <= settings.precision * abs(a + b):
             break
-        m = math.sqrt(a * b) if log and a > 0 and b > 0 else 0.5 * (a + b)
-        got = evaluate([(float(f"{m:.6g}"), s) for s in seeds], duration)
+        m = float(f"{math.sqrt(a * b) if log and a > 0 and b > 0 else 0.5 * (a + b):.6g}")
+        got = evaluate([(m, s) for s in seeds], duration)  # m as run: the span's end below
         runs += got
         same = sum(ok == met for _, _, ok in got) >= 0.5 * len(got)  # still the reruns' way
         a, b = (m, b) if same else (a, m)
