@@ -26,6 +26,25 @@ if TYPE_CHECKING:
 __all__ = ["point_panel", "points_html"]
 
 
+def _view(p: BreakingPoint) -> tuple[float, float]:
+    """The x range drawn (factor units), inside the screening bracket.
+
+    The batch, the interval and the longer runs' estimate, padded by a quarter of their
+    span (on the log axis where the fit is): the transition, not the whole ladder bracket.
+    """
+    lo, hi = p.refined.bracket
+    xs = [x for x, _, _ in (p.refined.estimation or p.refined.data)] + list(p.interval)
+    xs += [v for v in (p.duration_estimate, *(p.duration_interval or ())) if v is not None]
+    a, b = min(xs), max(xs)
+    if p.fit is not None and p.fit.log and a > 0:
+        pad = (b / a) ** 0.25 if b > a else 1.1
+        a, b = a / pad, b * pad
+    else:
+        pad = 0.25 * (b - a) if b > a else 0.05 * abs(a) or 1.0
+        a, b = a - pad, b + pad
+    return max(lo, a) if a < hi else lo, min(hi, b) if b > lo else hi
+
+
 def point_panel(ax: Any, p: BreakingPoint) -> None:
     """Draw one breaking point into `ax` (see the module docstring)."""
     fitted = p.refined.estimation or p.refined.data  # what the curve was fitted to
@@ -40,15 +59,19 @@ def point_panel(ax: Any, p: BreakingPoint) -> None:
         bn = np.array([before[x][1] for x in bx])
         ax.scatter(bx, bf, s=12 + 6 * bn, facecolors="none", edgecolors="0.55", zorder=2)
     log = p.fit.log if p.fit is not None else False
-    lo, hi = p.refined.bracket
-    if log:
+    lo, hi = _view(p)
+    if log and hi / lo > 3:
         from matplotlib.ticker import NullFormatter
 
         ax.set_xscale("log")
         ax.xaxis.set_minor_formatter(NullFormatter())
         grid = np.geomspace(lo, hi, 200)
-    else:
+    else:  # a narrow view: plain numbers on a linear axis (the curve is the same)
+        from matplotlib.ticker import MaxNLocator
+
+        ax.xaxis.set_major_locator(MaxNLocator(4))
         grid = np.linspace(lo, hi, 200)
+    ax.set_xlim(lo, hi)
     c_lo, c_hi = p.interval
     ax.axvspan(c_lo, c_hi, color="#d62728", alpha=0.15, lw=0)
     ax.axvline(p.estimate, color="#d62728", lw=1.2)
