@@ -4,8 +4,10 @@ For every numeric factor of stage 1 and every mode of `modes` (and 'all', every 
 at once), the ladder's crossing of 50 % (`analysis.breaking_points`, on that mode's rates)
 is refined by `refine` on the atlas's runs, then the cells nearest the estimate are rerun
 at DURATION_FACTOR × the duration and refitted (`duration_estimate`): outside the refined
-interval, the breaking point depends on the run's length. The headline mode of a factor's
-side is the one that breaks first (nearest the nominal). `write_json` writes them all.
+interval, the breaking point depends on the run's length; when every rerun comes out one
+way, the crossing is followed at the longer duration (`_follow`). The headline mode of a
+factor's side is the one that breaks first (nearest the nominal). `write_json` writes them
+all.
 """
 
 from __future__ import annotations
