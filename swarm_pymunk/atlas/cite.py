@@ -46,7 +46,7 @@ def _unit(f: Factor) -> str:
 
 
 def _one(p: BreakingPoint) -> str:
-    """'> 0.021 (95 % CI 0.020–0.023, 46 runs of 40 seeds)' or the integer bracket."""
+    """'> 0.021 (95 % CI 0.020–0.023, fitted to ... 40 runs; ...)' or the integer bracket."""
     f, sign = p.factor, ">" if p.side == "above" else "<"
     if p.refined.integer is not None:
         k, k1 = p.refined.integer
@@ -60,6 +60,8 @@ def _one(p: BreakingPoint) -> str:
     lo, hi = p.interval
     v, a, b = cite(p.estimate, lo, hi)
     n = f"{len(p.refined.data)} runs of {p.refined.seeds} seeds"
+    if p.refined.estimation:
+        n = f"fitted to an estimation batch of {len(p.refined.estimation)} runs; {n} in all"
     if p.fit is None or p.fit.separated:
         return (
             f"{sign} {v}{_unit(f)}, between {a} and {b} (every run on one side met it, none on "
@@ -77,9 +79,16 @@ def _duration(p: BreakingPoint) -> str:
     at, longer = f"{t:g} s", f"{t * DURATION_FACTOR:g} s"
     if p.duration_estimate is None:
         met = "every one" if p.duration_rate >= 0.5 else "none"
-        return f"; depends on run length: at {longer}, {met} of the runs beside it meets it"
+        text = f"; depends on run length: at {longer}, {met} of the runs beside it meets it"
+        if p.duration_beyond is not None:
+            text += f", nor does the crossing lie before {p.duration_beyond:g}"
+        return text
     lo, hi = p.interval
     v, w, _ = cite(p.estimate, lo, hi)[0], cite(p.duration_estimate, lo, hi)[0], None
+    if p.duration_sensitive and p.duration_interval is not None:
+        a, b = p.duration_interval
+        w, a, b = cite(p.duration_estimate, a, b)
+        return f"; depends on run length: {v} at {at}, {w} ({a}–{b}, bisected) at {longer}"
     if p.duration_sensitive:
         return f"; depends on run length: {v} at {at}, {w} at {longer}"
     return f"; the same at {longer} ({w})"

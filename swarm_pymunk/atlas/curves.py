@@ -1,9 +1,11 @@
 """The page's breaking-point section: each point's fitted curve over its runs, and a table.
 
-Per breaking point, one panel: success fraction of the runs at each tried value (dots, area
-∝ runs, the count written beside), the fitted logistic curve (blue; a step when the runs are
-separated), its 95 % interval (shaded) and estimate (red line), and the refit of the runs
-rerun at 2.5× the duration (orange dashed) where the check ran. x is log where the fit is.
+Per breaking point, one panel: success fraction of the estimation batch's runs at each of
+its values (black dots, area ∝ runs, the count written beside; grey rings: the screening's
+and the location stage's runs, which the fit does not read), the fitted logistic curve
+(blue; a step when the runs are separated), its 95 % interval (shaded) and estimate (red
+line), and the refit of the runs rerun at 2.5× the duration (orange dashed) where the check
+ran. x is log where the fit is.
 """
 
 from __future__ import annotations
@@ -24,22 +26,52 @@ if TYPE_CHECKING:
 __all__ = ["point_panel", "points_html"]
 
 
+def _view(p: BreakingPoint) -> tuple[float, float]:
+    """The x range drawn (factor units), inside the screening bracket.
+
+    The batch, the interval and the longer runs' estimate, padded by a quarter of their
+    span (on the log axis where the fit is): the transition, not the whole ladder bracket.
+    """
+    lo, hi = p.refined.bracket
+    xs = [x for x, _, _ in (p.refined.estimation or p.refined.data)] + list(p.interval)
+    xs += [v for v in (p.duration_estimate, *(p.duration_interval or ())) if v is not None]
+    a, b = min(xs), max(xs)
+    if p.fit is not None and p.fit.log and a > 0:
+        pad = (b / a) ** 0.25 if b > a else 1.1
+        a, b = a / pad, b * pad
+    else:
+        pad = 0.25 * (b - a) if b > a else 0.05 * abs(a) or 1.0
+        a, b = a - pad, b + pad
+    return max(lo, a) if a < hi else lo, min(hi, b) if b > lo else hi
+
+
 def point_panel(ax: Any, p: BreakingPoint) -> None:
     """Draw one breaking point into `ax` (see the module docstring)."""
-    rates = side_rates(p.refined.data)
+    fitted = p.refined.estimation or p.refined.data  # what the curve was fitted to
+    rates = side_rates(fitted)
     xs = np.array(sorted(rates))
     frac = np.array([rates[x][0] / rates[x][1] for x in xs])
     n = np.array([rates[x][1] for x in xs])
+    if p.refined.estimation:  # the screening's and the location's runs, in grey
+        before = side_rates(p.refined.data[: len(p.refined.data) - len(p.refined.estimation)])
+        bx = np.array(sorted(before))
+        bf = np.array([before[x][0] / before[x][1] for x in bx])
+        bn = np.array([before[x][1] for x in bx])
+        ax.scatter(bx, bf, s=12 + 6 * bn, facecolors="none", edgecolors="0.55", zorder=2)
     log = p.fit.log if p.fit is not None else False
-    lo, hi = p.refined.bracket
-    if log:
+    lo, hi = _view(p)
+    if log and hi / lo > 3:
         from matplotlib.ticker import NullFormatter
 
         ax.set_xscale("log")
         ax.xaxis.set_minor_formatter(NullFormatter())
         grid = np.geomspace(lo, hi, 200)
-    else:
+    else:  # a narrow view: plain numbers on a linear axis (the curve is the same)
+        from matplotlib.ticker import MaxNLocator
+
+        ax.xaxis.set_major_locator(MaxNLocator(4))
         grid = np.linspace(lo, hi, 200)
+    ax.set_xlim(lo, hi)
     c_lo, c_hi = p.interval
     ax.axvspan(c_lo, c_hi, color="#d62728", alpha=0.15, lw=0)
     ax.axvline(p.estimate, color="#d62728", lw=1.2)
@@ -111,10 +143,12 @@ def points_html(result: AtlasResult) -> str:
             img_tag(png_bytes(draw, 3.3 * cols, 2.6 * rows + 0.4), f"{name} breaking points")
         )
     note = (
-        "<p class='note'>Dots: success fraction of the runs at each tried value (the number: "
-        "runs); blue: the fitted logistic curve; red: estimate and 95 % interval (profile "
-        f"likelihood; the bracket where the runs are separated); orange dashed: the refit at "
-        f"{DURATION_FACTOR:g}× the duration. Every value in <code>breaking_points.json</code>."
+        "<p class='note'>Black dots: success fraction of the estimation batch's runs at each "
+        "of its values (the number: runs), the only runs the curve is fitted to; grey rings: "
+        "the screening's and the location stage's runs; blue: the fitted logistic curve; red: "
+        "estimate and 95 % interval (profile likelihood; the bracket where the runs are "
+        f"separated); orange dashed: the refit at {DURATION_FACTOR:g}× the duration. Every "
+        "value in <code>breaking_points.json</code>."
         "</p>"
     )
     return table + note + "".join(figs)
