@@ -96,6 +96,7 @@ SCENARIO_FILES: dict[str, float | None] = {
     "showcase/grasp-P.yaml": 10.0,
     # moving boundaries: long enough to see the boundary move under a formed swarm
     "moving/circle-translating.yaml": 40.0,  # of 80 s
+    "moving/circle-translating-diffdrive.yaml": 40.0,  # of 80 s; the atlas's diff-drive input
     "moving/rotating-star.yaml": 40.0,  # of 60 s; on the turning star from ~15 s
     "moving/growing-superellipse.yaml": 30.0,  # of 60 s
     "moving/escort.yaml": 40.0,  # of 150 s; the box starts moving at 20 s
