@@ -104,7 +104,8 @@ def test_a_library_warning_is_one_line_and_the_command_ends(runs, name):
     assert "Traceback" not in r.stderr, r.stderr[-2000:]
     warned = [line for line in r.stderr.splitlines() if EXIF in line]
     assert warned and all(line.startswith("warning: ") for line in warned), r.stderr[-2000:]
-    assert len(warned) <= 10, warned  # a line each time a file is read, never a replay storm
+    # the mask is read several times (check, fit, run, render): each distinct warning once
+    assert len(warned) == 1, warned
 
 
 def test_local_scheduler_with_the_dashboard_port_taken_ends(tmp_path):

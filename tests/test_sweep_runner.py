@@ -300,6 +300,48 @@ def test_kill_and_resume_gives_the_uninterrupted_table(reference, sweep_dir: Pat
     assert _rows_in(db) == N_RUNS
 
 
+@pytest.mark.parametrize("scheduler", [[], ["--scheduler", "local"]], ids=["pool", "dask"])
+def test_ctrl_c_to_the_process_group_prints_one_line(
+    sweep_dir: Path, tmp_path: Path, scheduler: list[str]
+) -> None:
+    """A terminal's Ctrl-C is SIGINT to the whole foreground process group: the workers get
+    it too. Two workers, one run of 2 s and one that cannot finish: once the first is
+    stored (its worker now idle, the other mid-run), SIGINT to the group ends the sweep with
+    its one line, the finished row kept, exit 1, and nothing from a worker, the pool, dask or
+    multiprocessing's resource tracker."""
+    spec = tmp_path / "s.yaml"
+    spec.write_text(f"base: {sweep_dir / 'tiny.yaml'}\nparameters: {{duration: [2.0, 100000.0]}}\n")
+    out = tmp_path / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "swarm_pymunk", "sweep", str(spec), "--out", str(out)]
+        + ["--workers", "2", "--quiet", *scheduler],
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,  # its own group, as a shell gives a foreground job
+        # as a terminal's job has it, even when these tests run in a background job
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
+    guard = time.monotonic() + 600  # only against a hang
+    try:
+        while proc.poll() is None and _rows_in(out / "results.sqlite") < 1:
+            assert time.monotonic() < guard
+            time.sleep(0.05)
+        time.sleep(0.5)  # the idle worker back on its queue
+        os.killpg(proc.pid, signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert proc.returncode == 1, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("interrupted: finished runs are in"), err
+    for noise in ("Traceback", "Process ", "resource_tracker", "leaked", "Exception ignored"):
+        assert noise not in err
+    rows = _table(out / "results.csv")
+    assert len(rows) == 1 and next(iter(rows.values()))["duration"] == "2.0"
+
+
 def test_local_dask_cluster_gives_the_same_rows(reference, sweep_dir: Path) -> None:
     s = run_sweep(sweep_dir / "grid.yaml", out=sweep_dir / "dask", workers=2, scheduler="local")
     assert s.ran == N_RUNS

@@ -15,12 +15,23 @@ def _warn(message: object) -> None:
 
 @contextmanager
 def _one_line_warnings() -> Any:
-    """Show every warning as it comes as one `warning: ...` line (no source line below it)."""
+    """Show each distinct warning once, as it comes, as one `warning: ...` line.
+
+    Distinct by category, message and origin (file and line): a library that warns each
+    time it reads a file (PIL on a damaged EXIF block, read by the check, the run and the
+    render) says it once per command. Python's own once-per-location registry does not
+    hold here: every `warnings.catch_warnings` block on the way resets it.
+    """
     before = warnings.showwarning
+    shown: set[tuple[str, str, str, int]] = set()
 
     def show(
         message: Warning | str, category: type[Warning], filename: str, lineno: int, *_: object
     ) -> None:
+        key = (category.__name__, " ".join(str(message).split()), filename, lineno)
+        if key in shown:
+            return
+        shown.add(key)
         where = f"{Path(filename).name}:{lineno}"
         _warn(f"{message} ({category.__name__} at {where})")
 

@@ -9,11 +9,15 @@ dask is the optional extra `cluster` and is imported only when a scheduler is as
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
 import os
+import signal
 import threading
 import time
-from concurrent.futures import Executor, ProcessPoolExecutor
+from collections.abc import Iterator
+from concurrent.futures import Executor, Future, ProcessPoolExecutor
+from contextlib import contextmanager
 from typing import Any
 
 from swarm_pymunk.errors import RunError
@@ -46,6 +50,64 @@ def _exit_with_parent(parent: int) -> None:
     threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
+@contextmanager
+def _children_ignore_ctrl_c() -> Iterator[None]:
+    """Start processes inside this block with SIGINT ignored: Ctrl-C is the sweep's to handle.
+
+    A terminal's Ctrl-C is sent to the whole foreground process group: a pool worker or a
+    dask worker that took it would print its own traceback, or end a run early, while the
+    sweep process stops them anyway. An ignored signal stays ignored across exec, so a
+    worker started here never sees it (the sweep process terminates its workers when
+    interrupted). Only the main thread can change the handler; elsewhere this does nothing.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+class _Pool(ProcessPoolExecutor):
+    """A spawn-context process pool whose workers ignore Ctrl-C (see _children_ignore_ctrl_c).
+
+    Workers are started on demand by `submit`; only a submit that may start one changes
+    the handler (a Ctrl-C in that millisecond is lost: a second one stops the sweep).
+    """
+
+    def submit(self, fn: Any, /, *args: Any, **kwargs: Any) -> Future[Any]:
+        if len(getattr(self, "_processes", None) or {}) >= (self._max_workers or 0):
+            return super().submit(fn, *args, **kwargs)
+        with _children_ignore_ctrl_c():
+            return super().submit(fn, *args, **kwargs)
+
+
+CANCEL_GRACE = 1.0
+"""Seconds a terminated pool worker gets to exit before it is killed."""
+
+
+def _stop_workers(workers: list[Any], manager: threading.Thread | None) -> None:
+    """Terminate the pool's workers, kill those left after CANCEL_GRACE s, join the manager.
+
+    A terminated worker mid-run stops that run at a step boundary (the run's own SIGTERM
+    handling) and then waits on the pool's queue forever, and the manager thread (which
+    Python joins at exit) waits for it: hence the kill. Joining the manager thread here
+    matters too: Python 3.11's exit hook writes to the pool's wakeup pipe without the pool's
+    lock, and prints `OSError: [Errno 9] Bad file descriptor` when the manager thread closes
+    that pipe at the same moment.
+    """
+    for kill in (False, True):
+        for w in workers:
+            if w.is_alive():
+                w.kill() if kill else w.terminate()
+        if manager is not None:
+            manager.join(timeout=CANCEL_GRACE)
+        if manager is None or not manager.is_alive():
+            return
+
+
 class ExecutorHandle:
     """An Executor plus what the runner needs to drive it: capacity and restart.
 
@@ -74,7 +136,7 @@ class ExecutorHandle:
 
     def _pool(self) -> ProcessPoolExecutor:
         # spawn: a fresh interpreter per worker, no inherited locks or threads (dask's default too).
-        return ProcessPoolExecutor(
+        return _Pool(
             max_workers=self._workers,
             mp_context=multiprocessing.get_context("spawn"),
             initializer=_exit_with_parent,
@@ -91,13 +153,19 @@ class ExecutorHandle:
             ) from None
         if scheduler == "local":
             try:
-                self._cluster = LocalCluster(
-                    n_workers=self._workers,
-                    threads_per_worker=1,
-                    processes=True,
-                    host="127.0.0.1",
-                    dashboard_address=None,
-                )
+                # the nannies start their workers in here (a Ctrl-C during these seconds
+                # is lost; the next one stops the sweep)
+                with _children_ignore_ctrl_c():
+                    self._cluster = LocalCluster(
+                        n_workers=self._workers,
+                        threads_per_worker=1,
+                        processes=True,
+                        host="127.0.0.1",
+                        dashboard_address=None,
+                        # its workers' WARNING lines (a run cancelled by Ctrl-C, a worker
+                        # killed at close) would break the progress bar; errors still show
+                        silence_logs=logging.ERROR,
+                    )
                 self._client = Client(self._cluster)
             except Exception as exc:
                 self.close()
@@ -150,11 +218,10 @@ class ExecutorHandle:
             # private, but the only handle on the workers before Python 3.14's
             # terminate_workers(): without it, exiting waits for every run in flight
             workers = list((getattr(executor, "_processes", None) or {}).values())
+            manager = getattr(executor, "_executor_manager_thread", None)  # shutdown forgets it
             executor.shutdown(wait=not cancel, cancel_futures=cancel)
             if cancel:
-                for w in workers:
-                    if w.is_alive():
-                        w.terminate()
+                _stop_workers(workers, manager)
         elif executor is not None:
             executor.shutdown(wait=not cancel)  # dask's ClientExecutor: wait=False cancels
         if self._client is not None:

@@ -15,7 +15,12 @@ from typing import Any
 
 from swarm_pymunk.errors import did_you_mean
 from swarm_pymunk.input.budget import run_estimate
-from swarm_pymunk.input.scenario import ScenarioError, dump_scenario, load_scenario
+from swarm_pymunk.input.scenario import (
+    ScenarioError,
+    ScenarioWarning,
+    dump_scenario,
+    load_scenario,
+)
 from swarm_pymunk.schema.scenario import Scenario
 from swarm_pymunk.schema.walk import alternatives, dict_values, list_items, models_in
 from swarm_pymunk.sweep.load import load_sweep
@@ -283,8 +288,12 @@ class _Resolver:
                 warnings.simplefilter("always")
                 scenario = self.load(overrides)
                 self._preflight(scenario)
-            for message in dict.fromkeys(str(w.message) for w in got):  # once per run
+            ours = [w for w in got if issubclass(w.category, ScenarioWarning)]
+            for message in dict.fromkeys(str(w.message) for w in ours):  # once per run
                 self.caught[message] = self.caught.get(message, 0) + 1
+            for w in got:  # a library's (PIL on a damaged EXIF block) is its own, not a count
+                if not issubclass(w.category, ScenarioWarning):  # of runs: files are cached
+                    warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
         except ScenarioError as exc:
             return self._invalid(swept, overrides, seed, exc)
         self.resolved += 1
