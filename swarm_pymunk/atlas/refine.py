@@ -168,6 +168,9 @@ def refine(  # long: one loop, three designs (integer, separated, fitted)
         cells = [(x, seed + k) for k, x in enumerate(p for p in points for _ in range(per))]
         seed += len(cells)
         new = evaluate(cells)
+        if not new:  # nothing came back (every run refused): another round would spin
+            out.stop = "budget"
+            return out
         out.data += new
         out.runs += len(new)
 

@@ -31,12 +31,14 @@ def _validated(args: argparse.Namespace, *, video: bool) -> tuple[Any, Any, Any]
         (scenario, memory estimate, shape cache holding the built targets).
     """
     from swarm_pymunk.input import budget
-    from swarm_pymunk.run.setup import preflight
-    from swarm_pymunk.shapes.build import ShapeCache
 
     limit = budget.memory_limit(args.memory_limit)
     with budget.limited(limit):  # a shape's fit (while loading: range auto) obeys it too
         scenario = _load(args)
+        # after the load: a scenario refused there needs none of the simulator (~0.5 s)
+        from swarm_pymunk.run.setup import preflight
+        from swarm_pymunk.shapes.build import ShapeCache
+
         estimate = budget.run_estimate(scenario, video=video, streamed=True)
         budget.check(estimate, limit)
         shapes = ShapeCache()

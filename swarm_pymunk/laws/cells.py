@@ -209,7 +209,8 @@ def min_pair_distance(
     until that holds or one cell spans the swarm. The same value as
     `metrics.min_pair_distance` (scipy's KD-tree: the same differences, squares, sum and
     root), 4 ms instead of 66 at 100,000 robots. `order`: the cell order of the last call
-    (a warm start for the sort); returns (distance, this call's order).
+    (a warm start for the sort); returns (distance, this call's order). NaN when a
+    position is not finite; at most MAX_CELL_GROWTH passes.
     """
     n = len(q)
     if order is None or len(order) != n:
@@ -219,13 +220,20 @@ def min_pair_distance(
     q = np.ascontiguousarray(q, dtype=float)
     alive = np.ones(n, dtype=np.bool_)
     span = float(np.max(q.max(axis=0) - q.min(axis=0)))
-    h = max(float(guess), 1e-9)
-    while True:
+    if not math.isfinite(span):  # a position is inf or NaN: no cell size covers them
+        return math.nan, order
+    h = float(guess) if math.isfinite(guess) and guess > 1e-9 else 1e-9
+    for _ in range(MAX_CELL_GROWTH):  # h × 4 per pass: past any finite span well before
         order, keys = cell_order(q, alive, h, order)
         best = _min_pair_d2(q, alive, order, keys, h)
         if best < h * h or h > span:
             return math.sqrt(best), order
         h *= 4.0
+    return math.sqrt(best), order
+
+
+MAX_CELL_GROWTH = 600
+"""Passes of `min_pair_distance` (4**600 × 1e-9 m is beyond any float span)."""
 
 
 class VerletLists:

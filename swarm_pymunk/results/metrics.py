@@ -12,7 +12,9 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.spatial import cKDTree
+
+# scipy (0.4 s of CPU to import) is imported where a metric is computed: the command imports
+# this module for the names, and a command refused on its input never computes one
 
 SERIES = (
     "phi_S",
@@ -63,6 +65,8 @@ def nearest_neighbour_distances(q: np.ndarray) -> np.ndarray:
     """(N,) distance from each robot to its nearest neighbour, m (inf for a lone robot)."""
     if len(q) < 2:
         return np.full(len(q), np.inf)
+    from scipy.spatial import cKDTree
+
     d, _ = cKDTree(q, balanced_tree=False, compact_nodes=False).query(q, k=2)  # faster build
     return d[:, 1]
 
@@ -146,6 +150,8 @@ def _feet_on_curve(
     chord of a robot are tried (the rest are farther than tolerance).
     """
     mid = 0.5 * (a + b)
+    from scipy.spatial import cKDTree
+
     near = cKDTree(mid).query_ball_point(q, tolerance + 0.5 * float(seg.max()))
     counts = np.fromiter((len(x) for x in near), dtype=np.int64, count=len(near))
     if counts.sum() == 0:
