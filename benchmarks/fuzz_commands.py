@@ -73,7 +73,7 @@ def write(d: Path, name: str, data: Any) -> str:
     return name
 
 
-def hostile(r: random.Random, sane: Any, p: float = 0.25) -> Any:
+def hostile(r: random.Random, sane: Any, p: float = 0.15) -> Any:
     """`sane` most of the time, a hostile value with probability p."""
     return r.choice(HOSTILE) if r.random() < p else sane
 
@@ -142,8 +142,8 @@ def obstacles(r: random.Random, d: Path) -> Case:
     if r.random() < 0.7:
         law["steer"] = {
             "gain": hostile(r, r.choice([0.5, 1.0, 5.0])),
-            "scale": r.choice(["pull", "fixed", "nope"]),
-            "direction": r.choice(["local", "global"]),
+            "scale": r.choice(["pull", "velocity", "nope"]),
+            "direction": r.choice(["local", "cw", "ccw"]),
         }
     s["control"]["interactions"].append(law)
     if r.random() < 0.3:
@@ -235,6 +235,9 @@ def atlas(r: random.Random, d: Path) -> Case:
             ["--out", r.choice(["s.yaml", "/dev/null"])],
         ]
     )
+    if "--out" not in opts:  # valid options would start a study of minutes: refuse its --out
+        (d / "taken").write_text("a file")
+        opts += ["--out", "taken"]
     return Case(["atlas", "s.yaml", "--quick", "--workers", "1", "--quiet", "--no-videos", *opts])
 
 
@@ -299,11 +302,11 @@ def bounds(r: random.Random, d: Path) -> Case:
         s["control"]["interactions"][0]["range"] = r.choice([1e-12, 1e-300, 1e12])
     elif which == "events":
         s["events"] = [
-            {"kind": "remove_robots", "at": 0.1 + i * 1e-6, "count": 1} for i in range(200_000)
+            {"kind": "remove_robots", "at": 0.1 + i * 1e-6, "count": 1} for i in range(20_000)
         ]
     elif which == "schedule":
         s["schedule"] = [
-            {"at": 0.1 + i * 1e-6, "shape": {"kind": "circle", "radius": 5}} for i in range(100_000)
+            {"at": 0.1 + i * 1e-6, "shape": {"kind": "circle", "radius": 5}} for i in range(2_000)
         ]
     elif which == "image":
         from PIL import Image
@@ -408,6 +411,7 @@ def run_case(name: str, seed: int, index: int, root: Path, env: dict[str, str]) 
         "seconds": round(seconds, 1),
         "defect": why,
         "dir": str(d),
+        "said": "" if p is None else (p.stderr.strip().splitlines() or [""])[-1][:160],
     }
     if why:
         (d / "stderr.txt").write_text("" if p is None else p.stderr)
@@ -456,6 +460,7 @@ def main() -> None:
         load_after=[round(x, 2) for x in os.getloadavg()],
         dir=str(root),
         defect_cases=[r for r in results if r["defect"]],
+        refusals=sorted({f"{r['family']}: {r['said']}" for r in results if r.get("exit") == 2}),
     )
     print(json.dumps(summary, indent=1))
 

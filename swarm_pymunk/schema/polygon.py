@@ -1,7 +1,7 @@
 """Is a polygon simple? The crossing edges of a polygon that doubles back on itself.
 
 Edge k joins vertex k to vertex k+1 (the last edge closes the ring back to vertex 0).
-Pure numpy; O(n²) edge pairs, vectorised one edge against all later ones.
+Pure numpy; O(n²) edge pairs, vectorised a block of edges against all the others.
 """
 
 from __future__ import annotations
@@ -12,6 +12,9 @@ import numpy as np
 
 MAX_POLYGON_POINTS = 5000
 """Most vertices of a polygon shape (its outline is resampled anyway: simplify larger ones)."""
+
+BLOCK_PAIRS = 2**20
+"""Edge pairs tested at once (a few (rows, n) float arrays of this size: ~8 MiB each)."""
 
 
 def _orient(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -46,25 +49,36 @@ def crossing_edges(points: Sequence[Sequence[float]]) -> tuple[int, int] | None:
         return None
     a, b = p, np.roll(p, -1, axis=0)  # edge k: a[k] -> b[k]
     d = b - a
-    for k in range(n):  # bounded: n <= MAX_POLYGON_POINTS
-        nxt = (k + 1) % n
-        if _orient(a[k], b[k], b[nxt]) == 0 and np.dot(d[k], d[nxt]) < 0:
-            return (k, nxt) if k < nxt else (nxt, k)
-        m = np.arange(k + 2, n)
-        if k == 0:
-            m = m[m != n - 1]  # edge n-1 is adjacent to edge 0
-        if not len(m):
-            continue
-        o1, o2 = _orient(a[k], b[k], a[m]), _orient(a[k], b[k], b[m])
-        o3, o4 = _orient(a[m], b[m], a[k]), _orient(a[m], b[m], b[k])
+    nxt = np.roll(np.arange(n), -1)
+    fold = (_orient(a, b, b[nxt]) == 0) & (np.einsum("ij,ij->i", d, d[nxt]) < 0)
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    m = np.arange(n)
+    rows = max(1, BLOCK_PAIRS // n)  # edges k per block, each against every edge m
+    for k0 in range(0, n, rows):  # bounded: n <= MAX_POLYGON_POINTS, n / rows blocks
+        k = np.arange(k0, min(k0 + rows, n))
+        # only edges whose boxes meet can cross or touch: test those pairs (kk, mm)
+        near = np.all((lo[k][:, None] <= hi[None]) & (lo[None] <= hi[k][:, None]), axis=-1)
+        near &= m[None] >= k[:, None] + 2  # later edges, not the next one
+        near[k == 0, n - 1] = False  # edge n-1 is adjacent to edge 0
+        r, mm = np.nonzero(near)
+        kk = k[r]
+        o1, o2 = _orient(a[kk], b[kk], a[mm]), _orient(a[kk], b[kk], b[mm])
+        o3, o4 = _orient(a[mm], b[mm], a[kk]), _orient(a[mm], b[mm], b[kk])
         hit = ((o1 * o2 < 0) & (o3 * o4 < 0)) | (
-            ((o1 == 0) & _on(a[k], b[k], a[m]))
-            | ((o2 == 0) & _on(a[k], b[k], b[m]))
-            | ((o3 == 0) & _on(a[m], b[m], a[k][None]))
-            | ((o4 == 0) & _on(a[m], b[m], b[k][None]))
+            ((o1 == 0) & _on(a[kk], b[kk], a[mm]))
+            | ((o2 == 0) & _on(a[kk], b[kk], b[mm]))
+            | ((o3 == 0) & _on(a[mm], b[mm], a[kk]))
+            | ((o4 == 0) & _on(a[mm], b[mm], b[kk]))
         )
-        if hit.any():
-            return k, int(m[np.argmax(hit)])
+        first = np.full(len(k), n)  # each k's first crossing m (n: none)
+        np.minimum.at(first, r[hit], mm[hit])
+        found = fold[k] | (first < n)
+        if found.any():
+            e = int(k[np.argmax(found)])
+            if fold[e]:
+                f = int(nxt[e])
+                return (e, f) if e < f else (f, e)
+            return e, int(first[e - k0])
     return None
 
 

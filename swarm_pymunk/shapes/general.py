@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from swarm_pymunk.schema import shapes as spec_types
+from swarm_pymunk.schema.polygon import crossing_edges
 from swarm_pymunk.shapes.base import BuiltShape
 from swarm_pymunk.shapes.fitted import (
     AUTO_GRID_MIN_POINTS,
@@ -42,7 +43,6 @@ from swarm_pymunk.shapes.outline import (
     orient,
     outline_box,
     outline_constraints,
-    polygon_is_simple,
     polyline_length,
 )
 from swarm_pymunk.shapes.tps import SingularSystemError, fit_tps
@@ -89,7 +89,7 @@ def fit_general(spec: spec_types.GeneralShapeBase, base_dir: Path) -> BuiltShape
             return _fit(spec, contours, None, spacing)
         case spec_types.PolygonShape():
             poly = np.asarray(spec.points, dtype=float)
-            crossing = polygon_is_simple(poly)
+            crossing = crossing_edges(poly)  # vectorised: 5000 vertices in ~1 s, not minutes
             if crossing is not None:
                 i, j = crossing
                 raise ShapeInputError(

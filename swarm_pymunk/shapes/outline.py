@@ -212,29 +212,6 @@ def outline_constraints(
     )
 
 
-def polygon_is_simple(poly: np.ndarray) -> tuple[int, int] | None:
-    """None if the closed polygon (M, 2) has no crossing edges, else one crossing pair."""
-    a = poly
-    b = np.roll(poly, -1, axis=0)
-    m = len(poly)
-    for i in range(m):
-        for j in range(i + 2, m):
-            if i == 0 and j == m - 1:
-                continue  # adjacent through the closing edge
-            if _segments_cross(a[i], b[i], a[j], b[j]):
-                return i, j
-    return None
-
-
-def _segments_cross(p1: np.ndarray, p2: np.ndarray, q1: np.ndarray, q2: np.ndarray) -> bool:
-    def cross(o: np.ndarray, u: np.ndarray, v: np.ndarray) -> float:
-        return float((u[0] - o[0]) * (v[1] - o[1]) - (u[1] - o[1]) * (v[0] - o[0]))
-
-    d1, d2 = cross(q1, q2, p1), cross(q1, q2, p2)
-    d3, d4 = cross(p1, p2, q1), cross(p1, p2, q2)
-    return (d1 * d2 < 0) and (d3 * d4 < 0)
-
-
 def outline_box(contours: list[np.ndarray]) -> tuple[float, float, float, float]:
     """Bounding box (x0, y0, x1, y1) of all contours, metres."""
     pts = np.concatenate(contours)
