@@ -36,3 +36,7 @@ def __getattr__(name: str) -> Any:
     if name in _HOME:
         return getattr(importlib.import_module(f"swarm_pymunk.atlas.{_HOME[name]}"), name)
     raise AttributeError(f"module 'swarm_pymunk.atlas' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_HOME])

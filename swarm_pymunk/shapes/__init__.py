@@ -43,3 +43,7 @@ def __getattr__(name: str) -> Any:
     if name in _HOME:
         return getattr(importlib.import_module(f"swarm_pymunk.shapes.{_HOME[name]}"), name)
     raise AttributeError(f"module 'swarm_pymunk.shapes' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_HOME])
