@@ -232,11 +232,13 @@ class _Seeds:
         return self.next - 1
 
 
-def _run(evaluate: Evaluate, out: Refined, points: list[float], per: int, seeds: _Seeds) -> None:
+def _run(evaluate: Evaluate, out: Refined, points: list[float], per: int, seeds: _Seeds) -> bool:
+    """Run `per` fresh seeds at each point into `out`; False when no run came back."""
     cells = [(x, seeds.take()) for x in points for _ in range(per)]
     new = evaluate(cells)
     out.data += new
     out.runs += len(new)
+    return bool(new)
 
 
 def _locate(
@@ -260,7 +262,9 @@ def _locate(
             out.stop = "budget"
             return False
         per = max(1, min(batch, (budget - out.runs) // len(points)))
-        _run(evaluate, out, points, per, seeds)
+        if not _run(evaluate, out, points, per, seeds):  # every run refused: it would spin
+            out.stop = "budget"
+            return False
 
 
 def estimation_design(
@@ -333,7 +337,9 @@ def _refine_integer(
             out.stop = "budget"
             return out
         per = max(1, min(batch, (budget - out.runs) // len(points)))
-        _run(evaluate, out, points, per, seeds)
+        if not _run(evaluate, out, points, per, seeds):  # every run refused: it would spin
+            out.stop = "budget"
+            return out
 
 
 def _xy(data: Sequence[Outcome]) -> tuple[list[float], list[float]]:
