@@ -477,6 +477,8 @@ def test_sigterm_or_ctrl_c_writes_the_finished_runs_and_exits_1(
         stderr=subprocess.PIPE,
         text=True,
         start_new_session=True,
+        # a shell's background job starts with SIGINT ignored, and children inherit that
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     guard = time.monotonic() + 600  # only against a hang
     try:
