@@ -9,42 +9,42 @@ status: completed
 robots: 16
 removed: []
 metrics:
-  boundary_error_max: 0.09992902384
-  boundary_error_mean: 0.08926651567
+  boundary_error_max: 0.2366207636
+  boundary_error_mean: 0.09160093983
   contacts: 0
   contacts_robot_obstacle: 0
   contacts_robot_robot: 0
-  converged_time: 26.4
-  coverage: 0.7531584177
+  converged_time: null
+  coverage: 0.7076426482
   edges_kept: null
-  energy_final: 0.00820710315
-  energy_increase_max: 16.2109833
+  energy_final: 0.107730517
+  energy_increase_max: 17.27064184
   exploration_kicks: 0
   final_time: 40.0
   max_edge_length: null
   max_penetration: 0.0
-  min_separation: 0.4609121639
+  min_separation: 0.4505546273
   n_alive: 16
   obstacle_clips: 0
-  on_boundary_fraction: 1.0
-  phi_S: 0.002745536312
+  on_boundary_fraction: 0.875
+  phi_S: 0.08829913015
   proximity_clips: 0
   repulsion_clips: 0
-  spacing_cv: 0.3891154949
+  spacing_cv: 0.4558803632
 positions:
-- [4.48994, 0.2422]
-- [3.129363, -2.475314]
-- [1.840902, -2.908998]
-- [2.436203, -2.792394]
-- [-0.48844, 2.282187]
-- [4.176467, -1.336062]
-- [2.838554, 2.63517]
-- [-1.460524, 0.491566]
-- [1.156158, 2.896775]
-- [1.132728, -2.895737]
-- [4.449648, -0.539965]
-- [-0.061514, 2.60487]
-- [-0.889447, -1.840798]
-- [0.41592, 2.846712]
-- [-0.894774, 1.833629]
-- [-0.193672, -2.518154]
+- [3.69861, 0.257661]
+- [2.825559, -2.093628]
+- [1.882294, -2.542617]
+- [2.267804, -2.802934]
+- [-0.778352, 2.61859]
+- [3.507646, -1.068101]
+- [2.595049, 2.295357]
+- [-2.22173, 0.644781]
+- [1.159396, 2.896905]
+- [1.138661, -2.899642]
+- [3.67644, -0.441454]
+- [-0.093424, 2.783681]
+- [-1.32629, -2.233173]
+- [0.391367, 2.904559]
+- [-1.319937, 2.242928]
+- [-0.390706, -2.754699]
