@@ -79,3 +79,23 @@ def test_a_pair_of_factors_judged_by_rest_fails_runs_that_never_rest() -> None:
     (pair,) = result.pairs
     assert pair.rate_both == 0.0
     assert [c.mode for c in combined([REACHED, REST], [REACHED, BAND])] == ["reached", "in_band"]
+
+
+def test_a_moving_boundary_or_a_pose_estimate_is_judged_by_the_band_not_by_rest():
+    """A swarm that escorts a moving ∂S, or whose robots estimate their pose, is never still:
+    auto judges it by the band; a static scenario's own factors keep the at-rest test."""
+    from pathlib import Path
+
+    from swarm_pymunk.atlas.modes import steady_mode
+    from swarm_pymunk.input.scenario import load_scenario
+
+    files = Path(__file__).resolve().parents[1] / "scenarios"
+    moving = load_scenario(files / "moving/circle-translating.yaml")
+    escort = load_scenario(files / "moving/escort.yaml")  # its obstacle moves
+    believing = load_scenario(files / "localisation/fig4e-beacons.yaml")
+    still = load_scenario(files / "paper/fig4c-star-repulsion.yaml")
+    assert steady_mode(moving, None) == steady_mode(moving, "shape.motion.speed") == "in_band"
+    assert steady_mode(escort, None) == "in_band"
+    assert steady_mode(believing, None) == "in_band"
+    assert steady_mode(still, "physics.ground_friction") == "at_rest"
+    assert steady_mode(still, "shape.motion.speed") == "in_band"

@@ -13,9 +13,11 @@ The criteria and their thresholds are the scenario's `metrics.success` keys:
   (band_error_max, m).
 
 `steady` picks at_rest or in_band: auto takes in_band for noise factors (a noisy swarm sits on
-∂S without ever being still) and for scenarios with a schedule or exploration, at_rest
-otherwise. A run that did not complete meets none. `band_error_max` is computed in the
-worker from the recorded boundary_error_max series (`derived`).
+∂S without ever being still), for motion factors and scenarios whose boundary or obstacles
+move (a swarm that escorts a moving ∂S is never at rest), for robots that estimate their
+pose, and for scenarios with a schedule or exploration, at_rest otherwise. A run that did
+not complete meets none. `band_error_max` is computed in the worker from the recorded
+boundary_error_max series (`derived`).
 """
 
 from __future__ import annotations
@@ -83,7 +85,11 @@ def steady_mode(scenario: Scenario, key: str | None) -> str:
     if s != "auto":
         return "at_rest" if s == "rest" else "in_band"
     moving = bool(scenario.schedule) or scenario.control.exploration is not None
-    return "in_band" if moving or key in NOISE_KEYS else "at_rest"
+    moving = moving or scenario.shape.motion is not None
+    moving = moving or any(ob.motion is not None for ob in scenario.obstacles)
+    estimated = scenario.robots.localisation.kind != "perfect"
+    factor_moves = key is not None and (key in NOISE_KEYS or key.startswith("shape.motion"))
+    return "in_band" if moving or estimated or factor_moves else "at_rest"
 
 
 def criteria_for(scenario: Scenario, key: str | None = None) -> list[Criterion]:
