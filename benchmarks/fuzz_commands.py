@@ -14,7 +14,9 @@ The verdict of a case:
              than one error line on a failing exit; a timeout (a hang); a result
              directory holding a file its manifest does not vouch for (mixed)
 
-A new family (moving shapes, localisation...) is one function added to FAMILIES: build the
+The families `motion` and `localisation` cover moving shapes and obstacles, blends,
+feed-forward and the localisation kinds through check, run, a two-value sweep and render.
+A new family is one function added to FAMILIES: build the
 scenario with `base(r)`, change what the family is about, `write(d, "s.yaml", data)`, and
 return `Case(["check", "s.yaml"])` or a run. `Case.after` may check the files left behind.
 
@@ -326,6 +328,257 @@ def bounds(r: random.Random, d: Path) -> Case:
     return Case(["check", "s.yaml"], fast=True)
 
 
+def _hostility(r: random.Random) -> Callable[..., Any]:
+    """`h(sane, p)`: `hostile(r, sane, p)` in a wild case, `sane` in a calm one (half the cases).
+
+    A case with hostile values everywhere stops at the schema's first refusal; the calm
+    cases keep every value sane but the one structural choice, so they reach preflight and
+    the run.
+    """
+    wild = r.random() < 0.5
+    return lambda sane, p=0.15: hostile(r, sane, p) if wild else sane
+
+
+def _motion(
+    r: random.Random, obstacles: int, h: Callable[..., Any], rigid: bool = False
+) -> dict[str, Any]:
+    """A motion of any kind, now and then with a hostile value (`h`: see `_hostility`)."""
+    calm = h("calm", 1.0) == "calm"  # a calm case: mostly sane motions, to reach the deeper checks
+    kind = r.choice(["linear", "linear", "waypoints", "waypoints", "follow"])
+    if kind == "linear":
+        m: dict[str, Any] = {"kind": "linear"}
+        if r.random() < 0.7:
+            m["velocity"] = [h(r.uniform(-0.5, 0.5)), h(r.uniform(-0.5, 0.5))]
+        if r.random() < 0.3:
+            m["speed"] = h(r.choice([0.0, 0.1, 5.0] + ([] if calm else [1e4])), 0.3)
+        if r.random() < 0.5:
+            m["angular_velocity"] = h(r.choice([0.05, -0.3, 2.0] + ([] if calm else [999.0])), 0.3)
+        if r.random() < 0.5:
+            m["scale_rate"] = h(r.choice([0.01, -0.2, 0.5] + ([] if calm else [999.0])), 0.3)
+        if r.random() < 0.3:
+            m["pivot"] = [h(1.0), r.choice([0.0, 50.0] + ([] if calm else [-1e6]))]
+        if rigid and calm:
+            m.pop("scale_rate", None)
+        return m
+    if kind == "waypoints":
+        n = r.choice([2, 3, 5]) if calm else r.choice([1, 2, 3, 5])
+        ts = sorted(r.uniform(0, 6) for _ in range(n))
+        if not calm and r.random() < 0.25:
+            r.shuffle(ts)  # out of order
+        if not calm and r.random() < 0.2 and n > 1:
+            ts[1] = ts[0]  # a duplicate time
+        points = [
+            {
+                "t": h(round(t, 2), 0.1),
+                "offset": [h(round(r.uniform(-3, 3), 2), 0.1), round(r.uniform(-3, 3), 2)],
+                **({"angle": h(r.uniform(-3, 3), 0.2)} if r.random() < 0.5 else {}),
+                **(
+                    {"scale": h(r.choice([0.5, 1.0, 1.5] + ([] if calm else [0.0, -1.0])), 0.2)}
+                    if r.random() < 0.4 and not (rigid and calm)
+                    else {}
+                ),
+            }
+            for t in ts
+        ]
+        m = {"kind": "waypoints", "points": points}
+        if r.random() < 0.5:
+            m["interpolation"] = r.choice(
+                ["linear", "cubic", "cubic"] + ([] if calm else ["spline"])
+            )
+        if r.random() < 0.4:
+            m["repeat"] = r.choice([True, False] + ([] if calm else ["yes", 2]))
+        if r.random() < 0.2:
+            m["pivot"] = [0.0, h(0.0)]
+        return m
+    return {
+        "kind": "follow",
+        "obstacle": r.choice([0, 1, obstacles] + ([] if calm else [-1, 7, "0", 0.5])),
+    }
+
+
+def motion(r: random.Random, d: Path) -> Case:
+    """Moving shapes, moving obstacles, blends, feed-forward, robots.velocity."""
+    h = _hostility(r)
+    s = base(r, count=r.choice([6, 12, 20]))
+    s["duration"] = r.choice([0.3, 1.0, 3.0, 5.0])
+    if r.random() < 0.3:
+        s["robots"]["radius"] = 0.105
+        s["robots"]["model"] = {"kind": "diffdrive"}
+    s["obstacles"] = []
+    for _ in range(r.choice([0, 1, 2])):
+        ob: dict[str, Any] = r.choice(
+            [
+                {"kind": "box", "center": [0.0, 0.0], "size": [1.0, 1.0]},
+                {"kind": "circle", "center": [r.uniform(-4, 4), r.uniform(-4, 4)], "radius": 0.8},
+                {"kind": "segment", "a": [-6.0, -5.0], "b": [-6.0, 5.0], "radius": 0.15},
+            ]
+        )
+        if r.random() < 0.6:
+            ob["motion"] = _motion(r, 2, h, rigid=True)
+            if ob["motion"]["kind"] == "follow" and r.random() < 0.7:
+                ob["motion"] = {"kind": "linear", "velocity": [0.2, 0.0]}
+        s["obstacles"].append(ob)
+    if not s["obstacles"]:
+        del s["obstacles"]
+    else:
+        law: dict[str, Any] = {"kind": "obstacle", "range": 1.0}
+        if r.random() < 0.5:
+            law["steer"] = {"gain": 1.0, "direction": r.choice(["local", "cw"])}
+        s["control"]["interactions"].append(law)
+    s["shape"]["motion"] = _motion(r, len(s.get("obstacles", [])), h)
+    if r.random() < 0.2:
+        s["shape"] = {
+            "kind": "union",
+            "shapes": [
+                {"kind": "circle", "radius": 4, "center": [-5, 0]},
+                {
+                    "kind": "circle",
+                    "radius": 4,
+                    "center": [3, 0],
+                    **({"motion": _motion(r, 0, h)} if r.random() < 0.5 else {}),
+                },
+            ],
+            **({"motion": _motion(r, 0, h)} if r.random() < 0.5 else {}),
+        }
+    if r.random() < 0.4:
+        s["control"]["feedforward"] = h(True, 0.2)
+    if r.random() < 0.4:
+        s["robots"]["velocity"] = [h(r.uniform(-1, 1), 0.3), r.uniform(-1, 1)]
+    if r.random() < 0.3:
+        s["arena"] = {"kind": "walls", "box": r.choice([[-20, -20, 20, 20], [-13, -13, 13, 13]])}
+    if r.random() < 0.5:
+        ats = sorted(r.sample([0.1, 0.2, 0.5, 1.0, 2.0], r.choice([1, 2, 3])))
+        s["schedule"] = []
+        for at in ats:
+            e: dict[str, Any] = {
+                "at": at,
+                "shape": {"kind": r.choice(["circle", "star"]), "radius": 6},
+            }
+            if r.random() < 0.6:
+                e["blend"] = h(r.choice([0.05, 0.3, 3.0, 100.0]), 0.3)
+            if r.random() < 0.5:
+                e["shape"]["motion"] = _motion(r, len(s.get("obstacles", [])), h)
+            s["schedule"].append(e)
+        if r.random() < 0.15:
+            s["schedule"].append(
+                {"at": "converged", "blend": 1.0, "shape": {"kind": "circle", "radius": 5}}
+            )
+    return _through_the_commands(r, d, s, _MOTION_KEYS)
+
+
+_MOTION_KEYS = [
+    ("shape.motion.angular_velocity", [0.0, 0.1]),
+    ("shape.motion.scale_rate", [0.0, -0.01]),
+    ("shape.motion.speed", [0.0, 0.05]),
+    ("control.feedforward", [False, True]),
+    ("schedule.0.blend", [0.0, 0.2]),
+    ("robots.velocity", [[0.0, 0.0], [0.1, 0.0]]),
+]
+
+
+def _through_the_commands(
+    r: random.Random, d: Path, s: dict[str, Any], keys: list[tuple[str, list[Any]]]
+) -> Case:
+    """check, run, a two-value sweep over one of `keys`, or a render of a run."""
+    write(d, "s.yaml", s)
+    how = r.choice(["check", "check", "run", "run", "sweep", "render"])
+    if how == "check":
+        return Case(["check", "s.yaml"])
+    if how == "run":
+        return Case(
+            ["run", "s.yaml", "--video", "none", "--quiet", "--out", "o"], after=vouched("o")
+        )
+    if how == "sweep":
+        key, values = r.choice(keys)
+        write(d, "sw.yaml", {"base": "s.yaml", "parameters": {key: values}})
+        return Case(["sweep", "sw.yaml", "--workers", "1", "--quiet", "--out", "sw"], timeout=240)
+    return Case(
+        ["render", "o", "--quiet", "--gif", "--size", "200x160"],
+        setup=[["run", "s.yaml", "--video", "none", "--quiet", "--out", "o"]],
+        after=vouched("o"),
+    )
+
+
+def _anchors(r: random.Random) -> Any:
+    return r.choice(
+        [
+            [[-15.0, -15.0], [15.0, -15.0], [15.0, 15.0], [-15.0, 15.0]],
+            [[-15.0, -15.0], [15.0, 15.0], [0.0, 15.0]],
+            [[0.0, 0.0]],  # one anchor (unobservable)
+            [],
+            [[1.0, 2.0, 3.0]],
+            [[1.0]],
+            [[[1.0, 2.0]]],
+            [[1e9, 1e9], [-1e9, 1e9], [0.0, -1e9]],  # far outside the arena
+            [[0.0, 0.0], [0.0, 0.0], [0.0, 0.0]],  # coincident
+            [[0.0, 0.0], [10.0, 0.0], [20.0, 0.0]],  # collinear
+            "x",
+            [["a", "b"], [1.0, 2.0]],
+        ]
+    )
+
+
+def localisation(r: random.Random, d: Path) -> Case:
+    """robots.localisation of every kind and key, with hostile values."""
+    h = _hostility(r)
+    s = base(r, count=r.choice([6, 12, 20]))
+    s["duration"] = r.choice([0.3, 1.0, 3.0, 5.0])
+    if r.random() < 0.4:
+        s["robots"]["radius"] = 0.105
+        s["robots"]["model"] = {"kind": "diffdrive"}
+    kind = r.choice(["perfect", "noisy", "odometry", "beacons", "beacons", "beacons", "nope"])
+    loc: dict[str, Any] = {"kind": kind}
+    noise = [0.0, 0.002, 0.05, -0.1, 1e6, 1e300]
+    if kind == "noisy":
+        loc["std"] = h(r.choice(noise), 0.2)
+    if kind in ("odometry", "beacons"):
+        if r.random() < 0.7:
+            loc["encoder_std"] = h(r.choice(noise), 0.2)
+        if r.random() < 0.7:
+            loc["heading_std"] = h(r.choice(noise), 0.2)
+    if kind == "beacons":
+        if r.random() < 0.9:
+            loc["anchors"] = _anchors(r)
+        if r.random() < 0.5:
+            loc["range_std"] = h(r.choice([0.05, 0.0, -1.0, 1e6]), 0.2)
+        if r.random() < 0.6:
+            loc["rate"] = h(r.choice([2.0, 10.0, 0.0, -1.0, 1e4, 1e-9]), 0.2)
+        if r.random() < 0.4:
+            loc["max_range"] = h(r.choice([0.0, 1.0, 5.0, 1e6]), 0.2)
+    if kind == "perfect" and r.random() < 0.3:
+        loc["std"] = 0.1  # a key of another kind
+    s["robots"]["localisation"] = loc
+    if r.random() < 0.15:
+        s["sensing"] = {"self_noise_std": h(r.choice([0.0, 0.05]), 0.3)}
+    if r.random() < 0.3:
+        s["control"]["period"] = r.choice([0.05, 0.1, 1.0])
+    if r.random() < 0.3:  # an obstacle round an anchor, or elsewhere
+        s["obstacles"] = [
+            {
+                "kind": "circle",
+                "center": r.choice([[15.0, 15.0], [0.0, 0.0], [5.0, -5.0]]),
+                "radius": 2.0,
+            }
+        ]
+        s["control"]["interactions"].append({"kind": "obstacle", "range": 1.0})
+    if r.random() < 0.2:
+        s["arena"] = {"kind": "walls", "box": [-20, -20, 20, 20]}
+    if r.random() < 0.15:
+        s["shape"]["motion"] = {"kind": "linear", "velocity": [0.1, 0.0]}
+        s["control"]["feedforward"] = True
+    return _through_the_commands(r, d, s, _LOCALISATION_KEYS)
+
+
+_LOCALISATION_KEYS = [
+    ("robots.localisation.encoder_std", [0.0, 0.01]),
+    ("robots.localisation.heading_std", [0.0, 0.01]),
+    ("robots.localisation.rate", [1.0, 5.0]),
+    ("robots.localisation.range_std", [0.01, 0.2]),
+    ("robots.localisation.std", [0.0, 0.05]),
+    ("robots.localisation.kind", ["perfect", "odometry"]),
+]
+
+
 FAMILIES: dict[str, Callable[[random.Random, Path], Case]] = {
     "diffdrive": diffdrive,
     "obstacles": obstacles,
@@ -338,6 +591,8 @@ FAMILIES: dict[str, Callable[[random.Random, Path], Case]] = {
     "store": store,
     "render": render,
     "bounds": bounds,
+    "motion": motion,
+    "localisation": localisation,
 }
 """Family name -> case generator; add a family here."""
 
