@@ -220,7 +220,7 @@ def _draw_targets(ax: Axes, shapes: ShapeCache, idx: np.ndarray, end: _End, resu
         before = int(idx[end.first - 1])
         for line in boundary_lines(shapes.at_frame(before, result, end.first - 1)):
             ax.plot(*line.T, color="0.72", lw=0.9, ls="--", zorder=1)
-    if shapes.moving(end.last):
+    if shapes.moving(end.last) and hasattr(shapes[end.last], "path"):  # not a static blend
         _draw_motion(ax, shapes, end, result)
     crowd = len(end.ok) > MAX_TRAILS
     lw = 0.8 if crowd else 1.6
