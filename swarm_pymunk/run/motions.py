@@ -27,8 +27,14 @@ def target_key(k: int) -> str:
     return "shape" if k == 0 else f"schedule.{k - 1}.shape"
 
 
+SCALE_RANGE = (1e-6, 1e6)
+"""The scale σ a target's motion may reach during the run: beyond, exp(r t) leaves a float
+(an overflow, or 0 and a division by it) long before any shape of the arena's size."""
+
+
 def check_motions(scenario: Scenario, shapes: list[Shape]) -> None:
-    """Raise ScenarioError when a moving target's ∂S leaves the arena during the run."""
+    """Raise ScenarioError when a target's scale leaves `SCALE_RANGE` or ∂S the arena."""
+    _check_scales(scenario, shapes)
     if scenario.arena is None:
         return
     _check_obstacle_motions(scenario)
@@ -117,3 +123,30 @@ def _check_obstacle_motions(scenario: Scenario) -> None:
                     f"at t = {t:.4g} s: point ({x:.4g}, {y:.4g}) m"
                     + (f" with its {margin:.4g} m radius" if margin else ""),
                 )
+
+
+def _check_scales(scenario: Scenario, shapes: list[Shape]) -> None:
+    """Raise ScenarioError when a target's scale leaves `SCALE_RANGE` at a knot of its path."""
+    lo, hi = SCALE_RANGE
+    for k, shape in enumerate(shapes):
+        if not isinstance(shape, MovingShape):
+            continue
+        rate = getattr(shape.path, "rate", None)
+        for t in shape.path.knots(scenario.duration):
+            try:
+                scale = shape.path.frame(float(t)).scale
+            except OverflowError:
+                scale = float("inf")
+            if lo <= scale <= hi:
+                continue
+            key, got = (
+                (".motion.scale_rate", f"got {rate:g} 1/s")
+                if rate is not None
+                else (".motion.points", "got a waypoint scale out of that range")
+            )
+            raise ScenarioError(
+                target_key(k) + key,
+                f"scales the target to σ = {scale:.3g} at t = {t:.4g} s of its motion "
+                f"(duration {scenario.duration:g} s): expected a scale within "
+                f"[{lo:g}, {hi:g}] during the run, {got}",
+            )
