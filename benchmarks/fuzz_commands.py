@@ -354,7 +354,9 @@ def _motion(
         if r.random() < 0.5:
             m["angular_velocity"] = h(r.choice([0.05, -0.3, 2.0] + ([] if calm else [999.0])), 0.3)
         if r.random() < 0.5:
-            m["scale_rate"] = h(r.choice([0.01, -0.2, 0.5] + ([] if calm else [999.0])), 0.3)
+            m["scale_rate"] = h(
+                r.choice([0.01, -0.2, 0.5] + ([] if calm else [999.0, -1000.0, 1000.0])), 0.3
+            )
         if r.random() < 0.3:
             m["pivot"] = [h(1.0), r.choice([0.0, 50.0] + ([] if calm else [-1e6]))]
         if rigid and calm:
@@ -373,7 +375,11 @@ def _motion(
                 "offset": [h(round(r.uniform(-3, 3), 2), 0.1), round(r.uniform(-3, 3), 2)],
                 **({"angle": h(r.uniform(-3, 3), 0.2)} if r.random() < 0.5 else {}),
                 **(
-                    {"scale": h(r.choice([0.5, 1.0, 1.5] + ([] if calm else [0.0, -1.0])), 0.2)}
+                    {
+                        "scale": h(
+                            r.choice([0.5, 1.0, 1.5] + ([] if calm else [0.0, -1.0, 1e-300])), 0.2
+                        )
+                    }
                     if r.random() < 0.4 and not (rigid and calm)
                     else {}
                 ),
@@ -512,6 +518,7 @@ def _anchors(r: random.Random) -> Any:
             [[1e9, 1e9], [-1e9, 1e9], [0.0, -1e9]],  # far outside the arena
             [[0.0, 0.0], [0.0, 0.0], [0.0, 0.0]],  # coincident
             [[0.0, 0.0], [10.0, 0.0], [20.0, 0.0]],  # collinear
+            [[12.0, 0.0], [-15.0, -15.0], [15.0, -15.0]],  # one on a robot's start
             "x",
             [["a", "b"], [1.0, 2.0]],
         ]
