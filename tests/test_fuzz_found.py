@@ -109,3 +109,46 @@ def test_a_scale_inside_the_range_still_runs(tmp_path):
     done = cli("run", path, "--video", "none", "--quiet", "--out", "o", cwd=tmp_path)
     assert done.returncode in (0, 1), done.stderr
     assert "unexpected" not in done.stderr and "Traceback" not in done.stderr
+
+
+def beacon_under(motion):
+    """Beacons at (0, 0) and two far corners; a circle obstacle written at (5, 5)."""
+    return {
+        "robots": {
+            **BASE["robots"],
+            "localisation": {"kind": "beacons", "anchors": [[0.0, 0.0], [-15, -15], [15, -15]]},
+        },
+        "obstacles": [{"kind": "circle", "center": [5.0, 5.0], "radius": 1.0, "motion": motion}],
+    }
+
+
+BEACONS = {
+    "stands-on-it-at-t0": {
+        "kind": "waypoints",
+        "points": [{"t": 0, "offset": [-5, -5]}, {"t": 1, "offset": [-5, 0]}],
+    },
+    "passes-over-it": {"kind": "linear", "velocity": [-10.0, -10.0]},
+}
+
+
+@pytest.mark.parametrize("case", sorted(BEACONS))
+@pytest.mark.parametrize("command", ["check", "run"])
+def test_a_beacon_a_moving_obstacle_covers_during_the_run_is_refused(case, command, tmp_path):
+    """The beacon check read the obstacles where they are written, not where they move: a
+    beacon under a moving obstacle (at t = 0, or as it passes) was accepted."""
+    path = scenario(tmp_path, **beacon_under(BEACONS[case]))
+    args = [command, path] + (
+        ["--video", "none", "--quiet", "--out", "o"] if command == "run" else []
+    )
+    done = cli(*args, cwd=tmp_path)
+    assert done.returncode == 2, (done.stdout, done.stderr)
+    lines = [x for x in done.stderr.strip().splitlines() if not x.startswith("warning:")]
+    assert len(lines) == 1, lines
+    assert "robots.localisation.anchors.0" in lines[0] and "obstacles.0" in lines[0], lines
+
+
+def test_a_beacon_clear_of_a_moving_obstacle_all_run_long_is_accepted(tmp_path):
+    """The obstacle written at (5, 5) moves away from the beacon at (0, 0): valid."""
+    path = scenario(tmp_path, **beacon_under({"kind": "linear", "velocity": [0.0, 1.0]}))
+    done = cli("check", path, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
