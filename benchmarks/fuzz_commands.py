@@ -568,6 +568,17 @@ def localisation(r: random.Random, d: Path) -> Case:
             }
         ]
         s["control"]["interactions"].append({"kind": "obstacle", "range": 1.0})
+        if r.random() < 0.5:  # a moving obstacle, that may pass over a beacon
+            s["obstacles"][0]["motion"] = r.choice(
+                [
+                    {"kind": "linear", "velocity": [r.uniform(-3, 3), r.uniform(-3, 3)]},
+                    {
+                        "kind": "waypoints",
+                        "points": [{"t": 0.0, "offset": [-5.0, 5.0]}, {"t": 2.0}],
+                        "repeat": r.random() < 0.5,
+                    },
+                ]
+            )
     if r.random() < 0.2:
         s["arena"] = {"kind": "walls", "box": [-20, -20, 20, 20]}
     if r.random() < 0.15:
