@@ -106,3 +106,21 @@ def test_cite_rounds_to_the_leading_digit_of_the_half_width() -> None:
     assert cite(123.4, 80.0, 170.0) == ("120", "80", "170")  # ±45: tens
     assert cite(2.45, 2.449, 2.451) == ("2.450", "2.449", "2.451")
     assert cite(0.5, 0.5, 0.5) == ("0.5", "0.5", "0.5")  # no width: three figures at most
+
+
+def test_a_fit_whose_crossing_lies_outside_the_bracket_is_reported_as_the_bracket():
+    """A 50 % point extrapolated beyond the runs (a real atlas fitted −2.27 m/s to runs in
+    [0.4, 0.8]) is no measurement: the point falls back to its bracket; one inside is kept."""
+    from swarm_pymunk.atlas.fit import Fit
+    from swarm_pymunk.atlas.points import within_bracket
+
+    def fit(x50):
+        return Fit(x50, x50 - 0.1, x50 + 0.1, -3.0, False, (False, False), 40, False)
+
+    assert within_bracket(fit(-2.27), (0.4, 0.8)) is None
+    assert within_bracket(fit(0.95), (0.4, 0.8)) is None
+    assert within_bracket(fit(float("nan")), (0.4, 0.8)) is None
+    assert within_bracket(None, (0.4, 0.8)) is None
+    kept = fit(0.55)
+    assert within_bracket(kept, (0.4, 0.8)) is kept
+    assert within_bracket(kept, (0.8, 0.4)) is kept  # a falling ladder's bracket

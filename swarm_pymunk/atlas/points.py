@@ -233,13 +233,26 @@ def find_points(  # long: per factor, per mode, per side: refine, then check the
                 first_seed=first_seed,
             )  # fmt: skip
             label = next((c.label for c in crit if c.mode == mode), "every criterion")
-            point = BreakingPoint(f, mode, br.side, refined.fit, refined, label)
+            fit = within_bracket(refined.fit, refined.bracket)
+            point = BreakingPoint(f, mode, br.side, fit, refined, label)
             point.extra["duration"] = settings.duration
             if settings.duration_check:
                 _check_duration(point, evaluate, settings)
             out.append(point)
     _mark_headlines(out)
     return out
+
+
+def within_bracket(fit: Fit | None, bracket: tuple[float, float]) -> Fit | None:
+    """The fit, or None when its 50 % point is not finite or lies outside the bracket.
+
+    The runs lie in the bracket, so a crossing outside it is an extrapolation, not a
+    measurement: the point is then reported as its bracket (like runs of one outcome).
+    """
+    if fit is None:
+        return None
+    lo, hi = min(bracket), max(bracket)
+    return fit if math.isfinite(fit.estimate) and lo <= fit.estimate <= hi else None
 
 
 def _check_duration(point: BreakingPoint, evaluate: Any, settings: Settings) -> None:
